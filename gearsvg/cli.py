@@ -4,6 +4,11 @@ Each command parses its options, builds a spec, calls the library and writes the
 atomically.  Errors are one line on standard error, with no traceback: exit status 2 for a
 usage error (a value out of range, options that contradict each other), 1 for geometry that
 cannot be built or an output that cannot be written.  Warnings go to standard error too.
+
+Anything else that goes wrong is one line too: an unexpected exception is reported as an
+internal error (exit status 1), running out of memory likewise, Ctrl-C as "interrupted" (130)
+and SIGTERM or SIGHUP as "terminated" (128 + the signal's number).  None of them writes a
+file: outputs are written last, atomically (gearsvg.fileio.write_atomic).
 """
 
 from __future__ import annotations
@@ -11,9 +16,10 @@ from __future__ import annotations
 import functools
 import json
 import math
+import signal
 import sys
 from collections.abc import Callable
-from typing import TYPE_CHECKING, Any, TypeVar, cast
+from typing import TYPE_CHECKING, Any, NoReturn, TypeVar, cast
 
 import click
 
@@ -32,23 +38,94 @@ if TYPE_CHECKING:
 F = TypeVar("F", bound=Callable[..., Any])
 
 
+#: Exit status of a run stopped by Ctrl-C (128 + SIGINT), as shells report it.
+EXIT_INTERRUPTED = 130
+
+
+class Terminated(BaseException):
+    """Raised by the SIGTERM and SIGHUP handlers of :func:`main`, so that the run unwinds
+    (removing any temporary output file) instead of dying where it stands."""
+
+    def __init__(self, signum: int) -> None:
+        super().__init__(signum)
+        self.signum = signum
+
+
+def _one_line(text: str) -> str:
+    """A message on one line: every run of white space, newlines included, as one space."""
+    return " ".join(text.split())
+
+
+class _Stopped(click.ClickException):
+    """A run stopped by a signal: one line, and the shell's exit status 128 + the signal."""
+
+    def __init__(self, message: str, status: int) -> None:
+        super().__init__(message)
+        self.status = status
+
+
+def _status(e: click.ClickException) -> int:
+    return e.status if isinstance(e, _Stopped) else e.exit_code
+
+
+def _unexpected(e: BaseException) -> click.ClickException:
+    """The one-line error for an exception that no command expects."""
+    if isinstance(e, KeyboardInterrupt):
+        return _Stopped("interrupted", EXIT_INTERRUPTED)
+    if isinstance(e, Terminated):
+        return _Stopped(f"terminated by {signal.Signals(e.signum).name}", 128 + e.signum)
+    if isinstance(e, MemoryError):
+        return click.ClickException(
+            "out of memory: this drawing needs more memory than the machine gives it; "
+            "draw fewer teeth or a coarser --tolerance"
+        )
+    if isinstance(e, BrokenPipeError):
+        return click.ClickException("cannot write to standard output: the pipe was closed")
+    detail = _one_line(str(e))
+    return click.ClickException(
+        f"internal error: {type(e).__name__}{': ' + detail if detail else ''}; please report it"
+    )
+
+
 class GearsvgGroup(click.Group):
-    """A click group whose errors are a single line: ``Error: <what> <allowed range>``."""
+    """A click group whose errors are a single line: ``Error: <what> <allowed range>``.
+
+    Usage errors keep click's exit status 2 and geometry and output errors 1; an unexpected
+    exception, running out of memory and an interrupt are one line as well, never a traceback.
+    """
+
+    def invoke(self, ctx: click.Context) -> Any:
+        try:
+            return super().invoke(ctx)
+        except (click.ClickException, click.exceptions.Exit, click.Abort):
+            raise
+        except (Exception, KeyboardInterrupt, Terminated) as e:
+            raise _unexpected(e) from None
 
     def main(self, *args: Any, **kwargs: Any) -> Any:
         kwargs["standalone_mode"] = False
         try:
             rv = super().main(*args, **kwargs)
-        except click.UsageError as e:
-            click.echo(f"Error: {e.format_message()}", err=True)
-            sys.exit(e.exit_code)
         except click.ClickException as e:
-            click.echo(f"Error: {e.format_message()}", err=True)
-            sys.exit(e.exit_code)
-        except click.Abort:
-            click.echo("Error: aborted", err=True)
-            sys.exit(1)
+            _report(e.format_message(), _status(e))
+        except click.Abort as e:
+            # click turns Ctrl-C during its own parsing into Abort, from the KeyboardInterrupt.
+            if isinstance(e.__cause__, KeyboardInterrupt):
+                _report("interrupted", EXIT_INTERRUPTED)
+            else:
+                _report("aborted", 1)
+        except (Exception, KeyboardInterrupt, Terminated) as e:
+            err = _unexpected(e)
+            _report(err.format_message(), _status(err))
         sys.exit(rv if isinstance(rv, int) else 0)
+
+
+def _report(message: str, code: int) -> NoReturn:
+    """Print ``Error: message`` as one line on standard error and exit with ``code``."""
+    try:
+        click.echo(f"Error: {_one_line(message)}", err=True)
+    finally:
+        sys.exit(code)
 
 
 class Bounded(click.ParamType):  # type: ignore[type-arg]
@@ -1640,6 +1717,17 @@ def accuracy_plot(spec: GearSpec, offset_mm: float, tolerance_mm: float | None) 
     return to_plot_svg(series, band, title)
 
 
+def _terminate(signum: int, frame: object) -> None:
+    raise Terminated(signum)
+
+
 def main() -> None:
-    """Console-script entry point."""
+    """Console-script entry point.
+
+    SIGTERM and SIGHUP unwind the run like Ctrl-C does, so that a temporary output file is
+    removed and the error is one line; SIGKILL cannot be caught (see README "Reliability").
+    """
+    for signum in (signal.SIGTERM, getattr(signal, "SIGHUP", None)):
+        if signum is not None:
+            signal.signal(signum, _terminate)
     cli.main(prog_name="gearsvg")

@@ -248,7 +248,15 @@ class EnvelopeCurve(NamedTuple):
         e = envelope(self.rack, phi, self.d)
         # The unit normal from T towards E, and p's distance along it beyond E.
         rho = self.rack.rho - self.d
-        nx, ny = (e.x - tx) / rho, (e.y - ty) / rho
+        if rho != 0.0:
+            nx, ny = (e.x - tx) / rho, (e.y - ty) / rho
+        else:
+            # A sharp rack tip (or one the kerf's offset takes back to its centre): E is the
+            # trochoid itself, and the normal is the one E's other offsets have, from C to T.
+            cpt, _ = _centre(self.rack, phi)
+            ux, uy = tx - cpt.x, ty - cpt.y
+            n = math.hypot(ux, uy)
+            nx, ny = ux / n, uy / n
         return (p.x - tx) * nx + (p.y - ty) * ny - rho
 
 

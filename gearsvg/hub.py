@@ -331,10 +331,14 @@ def hub_contours(hub: HubSpec, root_radius_mm: float, offset_mm: float = 0.0) ->
         # at angles ±π/N, stay apart while r_in + rc ≥ (s/2 + rc)/sin(π/N), that is while
         # rc ≤ (r_in·sin(π/N) − s/2)/(1 − sin(π/N)); and the inner and outer corners along an
         # edge stay apart while 2·rc ≤ r_out − r_in.
+        # With two spokes (sin(π/N) = 1) the edges are parallel: the corners fit at any radius
+        # once the hub reaches past the spoke edges, r_in > s/2, and not at all before.
         sin_h = math.sin(math.pi / hub.spokes)
-        rc_max = min(
-            (r_in * sin_h - s / 2.0) / (1.0 - sin_h) if sin_h < 1.0 else math.inf, (r_out - r_in) / 2.0
-        )
+        if sin_h < 1.0:
+            rc_inner = (r_in * sin_h - s / 2.0) / (1.0 - sin_h)
+        else:
+            rc_inner = math.inf if r_in > s / 2.0 else 0.0
+        rc_max = min(rc_inner, (r_out - r_in) / 2.0)
         if rc_max <= d:
             raise GeometryError(
                 f"{hub.spokes} spokes {fmt_mm(s)} mm wide leave no room for cut-outs between the hub "

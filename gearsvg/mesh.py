@@ -412,6 +412,11 @@ def mesh_report(
     else:
         mate_tip, mate_form = line - g2, line - f2
     eps = (min(g1, mate_form) - max(mate_tip, f1)) / pb
+    if eps <= 0.0:
+        raise GeometryError(
+            f"the gears do not mesh: at the centre distance {fmt_mm(a)} mm their teeth never meet "
+            f"on the line of action (contact ratio {eps:.3f}); lower the backlash or the shifts"
+        )
     warn: list[str] = []
     if eps < MIN_CONTACT_RATIO:
         warn.append(
@@ -428,7 +433,8 @@ def mesh_report(
     n = sweep_steps_per_pitch
     sweep = max(_overlap(mesh, pitch * k / n) for k in range(n))
     collides = sweep > tol
-    clash = f"the drawn outlines collide by up to {fmt_mm(sweep)} mm as they turn"
+    # Only shown when they collide (with no point within reach of the other gear, it is −∞).
+    clash = f"the drawn outlines collide by up to {fmt_mm(sweep)} mm as they turn" if collides else ""
     # A tip that reaches past where the other gear's drawn involute ends is interference only
     # if the outlines really meet; otherwise the contact there is merely off the involute.
     # A root the rack generated is its own clearance cut: no tip of the system reaches past it.

@@ -307,13 +307,20 @@ def rack_report(pair: RackPairSpec) -> RackReport:
     form = fl.base_radius * fl.theta_lo  # where the pinion's drawn involute starts
     rack_tip = r * math.sin(a) - h / math.sin(a)  # the rack's tip, as a roll length on the pinion
     eps = (math.sqrt(ra * ra - rb * rb) - max(rack_tip, form)) / (math.pi * m * math.cos(a))
+    if eps <= 0.0:
+        raise GeometryError(
+            f"the pinion and the rack do not mesh: with the rack's pitch line {fmt_mm(pair.line_mm)} mm "
+            f"from the pinion's axle their teeth never meet on the line of action (contact ratio "
+            f"{eps:.3f}); lower the backlash"
+        )
     warn: list[str] = []
     if eps < MIN_CONTACT_RATIO:
         warn.append(f"contact ratio {eps:.3f} is below {MIN_CONTACT_RATIO}")
     warn += gear_warnings(p, "pinion")
     sweep = _rack_overlap(pair)
     collides = sweep > OVERLAP_TOLERANCE_PER_MODULE * m
-    clash = f"the drawn outlines collide by up to {fmt_mm(sweep)} mm as they turn"
+    # Only shown when they collide (with no point within reach of the rack, it is −∞).
+    clash = f"the drawn outlines collide by up to {fmt_mm(sweep)} mm as they turn" if collides else ""
     if rack_tip < form - 1e-9 * m and root_form(p) != "generated":
         what = "below the base circle" if rack_tip < 0.0 else "below the usable involute"
         reach = f"the rack's tip reaches {fmt_mm(form - rack_tip)} mm {what} of the pinion"

@@ -12,7 +12,7 @@ involute with origin φ0 (CCW), and Rb·|φ + inv(α_r) − φ0| from a mirrored
 from __future__ import annotations
 
 import math
-from collections.abc import Iterable, Iterator
+from collections.abc import Iterable, Iterator, Sequence
 from dataclasses import dataclass
 
 
@@ -33,7 +33,12 @@ def wrap(a: float) -> float:
 
 @dataclass(frozen=True)
 class ExactGear:
-    """Textbook dimensions of a standard spur gear (no shift)."""
+    """Textbook dimensions of a spur gear: standard, or with profile shift x and thinning.
+
+    ``x`` moves the generating rack out by x·m: tip and root radii move out by x·m, and the
+    tooth (a ring: its space) on the pitch circle is m(π/2 + 2x·tan α) wide.  ``jt`` is the
+    backlash the gear makes by thinning: its teeth jt/2 thinner (a ring's spaces jt/2 wider).
+    """
 
     m: float
     z: int
@@ -42,6 +47,8 @@ class ExactGear:
     ha: float | None = None
     hf: float = 1.25
     rho: float = 0.375
+    x: float = 0.0
+    jt: float = 0.0
 
     @property
     def alpha(self) -> float:
@@ -61,16 +68,21 @@ class ExactGear:
 
     @property
     def ra(self) -> float:
-        return self.rp - self.addendum if self.internal else self.rp + self.addendum
+        shift = self.x * self.m
+        return self.rp - self.addendum + shift if self.internal else self.rp + self.addendum + shift
 
     @property
     def rf(self) -> float:
-        return self.rp + self.hf * self.m if self.internal else self.rp - self.hf * self.m
+        shift = self.x * self.m
+        return self.rp + self.hf * self.m + shift if self.internal else self.rp - self.hf * self.m + shift
 
     @property
     def beta_b(self) -> float:
-        """Half angle at the base circle of an external tooth (a ring's space): π/(2z) + inv α."""
-        return math.pi / (2 * self.z) + inv(self.alpha)
+        """Half angle at the base circle of an external tooth (a ring's space): s/(2r) + inv α,
+        with s = m(π/2 + 2x·tan α) ∓ jt/2 (π/(2z) + inv α for a standard gear)."""
+        width = self.m * (math.pi / 2 + 2 * self.x * math.tan(self.alpha))
+        width += self.jt / 2 if self.internal else -self.jt / 2
+        return width / (2 * self.rp) + inv(self.alpha)
 
     def flank_distance(self, x: float, y: float) -> float:
         """Normal distance of (x, y) from the nearest exact involute flank of the gear.
@@ -90,6 +102,30 @@ class ExactGear:
             upper = abs(wrap(phi + iv - (c + self.beta_b)))
             best = min(best, lower, upper)
         return self.rb * best
+
+    def flank_distances(self, points: Sequence[tuple[float, float]]) -> list[float]:
+        """:meth:`flank_distance` of each point, vectorised with numpy (the same formula)."""
+        import numpy as np
+
+        xy = np.asarray(points, dtype=float).reshape(-1, 2)
+        r = np.hypot(xy[:, 0], xy[:, 1])
+        phi = np.arctan2(xy[:, 1], xy[:, 0])
+        iv = np.zeros_like(r)
+        out = r > self.rb
+        alpha_r = np.arccos(self.rb / r[out])
+        iv[out] = np.tan(alpha_r) - alpha_r
+        pitch = 2 * math.pi / self.z
+        k = np.round(phi / pitch)
+        best = np.full_like(r, np.inf)
+
+        def wrapped(a: np.ndarray) -> np.ndarray:
+            return np.abs((a + math.pi) % (2 * math.pi) - math.pi)
+
+        for dk in (-1, 0, 1):
+            c = (k + dk) * pitch
+            best = np.minimum(best, wrapped(phi - iv - (c - self.beta_b)))
+            best = np.minimum(best, wrapped(phi + iv - (c + self.beta_b)))
+        return list(self.rb * best)
 
 
 # ------------------------------------------------------------------ sampling drawn segments
@@ -257,3 +293,54 @@ def rack_envelope(
         c, s = math.cos(turn), math.sin(turn)
         out.append((gx * c - gy * s, gx * s + gy * c))
     return out
+
+
+# ------------------------------------------------------------------ gears in mesh, independently
+
+
+def working_center_distance(
+    m: float,
+    z1: int,
+    z2: int,
+    alpha_deg: float,
+    x1: float = 0.0,
+    x2: float = 0.0,
+    jt: float = 0.0,
+    thinning: float = 0.0,
+    internal: bool = False,
+) -> float:
+    """The centre distance a′ at which a pair has circumferential backlash ``jt``.
+
+    From the tooth thicknesses on the working pitch circles (cos α′ = a·cos α/a′), referred
+    back to the reference circle: jt = p − s1 − s2 + 2a(inv α′ − inv α) for an external pair
+    (a = m(z1 + z2)/2), jt = e2 − s1 − 2a(inv α′ − inv α) for a pinion in a ring (a =
+    m(z2 − z1)/2, e2 the ring's space).  Each gear's teeth are ``thinning``/2 thinner (a
+    ring's spaces wider).  Solved by bisection on a′, with nothing shared with gearsvg.
+    """
+    a_rad = math.radians(alpha_deg)
+    t = math.tan(a_rad)
+    s1 = m * (math.pi / 2 + 2 * x1 * t) - thinning / 2
+    if internal:
+        a = m * (z2 - z1) / 2
+        e2 = m * (math.pi / 2 + 2 * x2 * t) + thinning / 2
+        lead = e2 - s1
+        sign = -1.0
+    else:
+        a = m * (z1 + z2) / 2
+        s2 = m * (math.pi / 2 + 2 * x2 * t) - thinning / 2
+        lead = math.pi * m - s1 - s2
+        sign = 1.0
+
+    def backlash(aw: float) -> float:
+        alpha_w = math.acos(min(1.0, a * math.cos(a_rad) / aw))
+        return lead + sign * 2 * a * (inv(alpha_w) - inv(a_rad))
+
+    lo, hi = a * math.cos(a_rad) * (1 + 1e-15), a * 4
+    # External: backlash grows with a′; a ring's falls with it.
+    for _ in range(200):
+        mid = (lo + hi) / 2
+        if (backlash(mid) < jt) == (sign > 0):
+            lo = mid
+        else:
+            hi = mid
+    return (lo + hi) / 2
