@@ -8,6 +8,7 @@ coordinates themselves (svg_y = −y), which also swaps every arc's sweep direct
 from __future__ import annotations
 
 import math
+from decimal import Decimal
 from typing import Any, NamedTuple
 
 from ..geometry import Arc, Contour, Cubic, Drawing, Line, MarkCircle, MarkLine, MarkText, Vec
@@ -54,6 +55,32 @@ def page_box(drawing: Drawing, options: SvgOptions) -> tuple[float, float, float
     return xmin - pad, ymin - pad, (xmax - xmin) + 2 * pad, (ymax - ymin) + 2 * pad
 
 
+def _half_circle_radius(seg: Arc, r: str, precision: int) -> str:
+    """The radius to write for a half circle, so that readers put its centre right.
+
+    A reader finds an arc's centre from its end points and radius.  For a half circle that is
+    ill-conditioned: if the rounded radius exceeds half the rounded chord by ε, the centre
+    moves sideways by √(2rε), 0.01 mm for ε = 2 µm on a 25 mm circle, and the two halves of a
+    circle get different centres.  When the rounded end points lie closer together than the
+    rounded diameter, the radius is written as half their distance, rounded down; a reader
+    then scales it up to exactly half the chord (SVG 1.1, F.6.6), which puts the centre
+    midway between the end points, within the rounding of the true centre.  Compared in exact
+    decimal integers, so a circle whose end points round exactly keeps its written radius.
+    """
+
+    def units(x: float) -> int:
+        return int(Decimal(fmt(x, precision)).scaleb(precision))
+
+    dx = units(seg.end.x) - units(seg.start.x)
+    dy = units(seg.end.y) - units(seg.start.y)
+    chord2 = dx * dx + dy * dy
+    written = int(Decimal(r).scaleb(precision))
+    if 4 * written * written <= chord2:
+        return r
+    half = math.isqrt(chord2) // 2
+    return fmt(float(Decimal(half).scaleb(-precision)), precision)
+
+
 def path_data(contour: Contour, precision: int = DEFAULT_DECIMALS) -> str:
     """The ``d`` attribute of one closed contour, in flipped (y-down) coordinates.
 
@@ -76,6 +103,8 @@ def path_data(contour: Contour, precision: int = DEFAULT_DECIMALS) -> str:
             large = 1 if abs(seg.sweep) > math.pi else 0
             sweep = 0 if seg.sweep > 0 else 1
             r = fmt(seg.radius, precision)
+            if abs(abs(seg.sweep) - math.pi) <= 1e-9:
+                r = _half_circle_radius(seg, r, precision)
             parts.append(f"A {r} {r} 0 {large} {sweep} {xy(seg.end)}")
     parts.append("Z")
     return " ".join(parts)

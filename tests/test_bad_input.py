@@ -1,0 +1,426 @@
+"""The bad-input matrix: invalid inputs through the real CLI, each in its own process.
+
+Every case runs ``python -m gearsvg`` in a subprocess (cwd: a fresh folder), under an address
+space limit of 2 GiB and a CPU limit, with a wall-clock timeout.  Each must:
+
+- exit with status 1 or 2 (the one the README gives: 2 usage, 1 geometry or output);
+- print one line on standard error, ``Error: ...``, whose text names the problem (for values
+  out of range: the option and its allowed range);
+- print no traceback;
+- create no file (the folder holds afterwards exactly what it held before), and leave an
+  output file that existed before byte for byte as it was;
+- finish well within the timeout: work beyond the documented limits is refused, not tried.
+
+Then: a full disk (RLIMIT_FSIZE, as ``ulimit -f``), a folder that cannot be written (the run
+drops root where it has it, since root writes anywhere), and SIGKILL in the middle of writing
+a very large gear over an existing file.
+"""
+
+from __future__ import annotations
+
+import os
+import re
+import resource
+import signal
+import subprocess
+import sys
+import time
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parent.parent
+
+#: Address space of each run: far more than any accepted drawing needs, far less than the
+#: machine has, so that an attempt at absurd work fails fast instead of swapping.
+MEMORY_LIMIT = 2 * 1024**3
+#: Seconds of CPU, and of wall clock, that a refusal may take at most.
+CPU_LIMIT = 60
+TIMEOUT = 60
+#: A refusal of work beyond a limit must come quickly, not after trying.
+QUICK = 10.0
+
+OLD = b"<svg>an older drawing, which a failed run must leave alone</svg>\n"
+
+
+def env() -> dict[str, str]:
+    e = {k: v for k, v in os.environ.items() if not k.startswith(("PYTHON", "GEARSVG"))}
+    e["PYTHONPATH"] = str(ROOT)
+    e["PYTHONDONTWRITEBYTECODE"] = "1"
+    e["OPENBLAS_NUM_THREADS"] = "1"
+    return e
+
+
+#: Linux capabilities that let root write where the permission bits forbid it.
+CAP_DAC_OVERRIDE, CAP_DAC_READ_SEARCH, CAP_FOWNER = 1, 2, 3
+PR_CAPBSET_DROP = 24
+
+
+def drop_root_overrides() -> None:
+    """As root: drop from the bounding set the capabilities that override file permissions,
+    so that the program exec'd next (still uid 0, still able to read its own files) is
+    denied a folder without write permission like any user."""
+    import ctypes
+
+    libc = ctypes.CDLL(None, use_errno=True)
+    for cap in (CAP_DAC_OVERRIDE, CAP_DAC_READ_SEARCH, CAP_FOWNER):
+        if libc.prctl(PR_CAPBSET_DROP, cap, 0, 0, 0) != 0:
+            raise OSError(ctypes.get_errno(), "prctl(PR_CAPBSET_DROP) failed")
+
+
+def limits(fsize: int | None = None, unprivileged: bool = False) -> Callable[[], None]:
+    def apply() -> None:
+        resource.setrlimit(resource.RLIMIT_AS, (MEMORY_LIMIT, MEMORY_LIMIT))
+        resource.setrlimit(resource.RLIMIT_CPU, (CPU_LIMIT, CPU_LIMIT))
+        if fsize is not None:
+            # A full disk: writes past fsize bytes fail with EFBIG once SIGXFSZ is ignored.
+            signal.signal(signal.SIGXFSZ, signal.SIG_IGN)
+            resource.setrlimit(resource.RLIMIT_FSIZE, (fsize, fsize))
+        if unprivileged and os.geteuid() == 0:
+            drop_root_overrides()
+
+    return apply
+
+
+@dataclass
+class Run:
+    code: int
+    stderr: str
+    stdout: bytes
+    seconds: float
+
+
+def gearsvg(args: list[str], cwd: Path, fsize: int | None = None, unprivileged: bool = False) -> Run:
+    t = time.monotonic()
+    p = subprocess.run(
+        [sys.executable, "-m", "gearsvg", *args],
+        cwd=cwd,
+        env=env(),
+        capture_output=True,
+        stdin=subprocess.DEVNULL,
+        timeout=TIMEOUT,
+        preexec_fn=limits(fsize, unprivileged),
+    )
+    return Run(p.returncode, p.stderr.decode("utf-8", "replace"), p.stdout, time.monotonic() - t)
+
+
+def snapshot(folder: Path) -> dict[str, bytes]:
+    return {
+        str(p.relative_to(folder)): p.read_bytes() if p.is_file() else b"<dir>" for p in folder.rglob("*")
+    }
+
+
+@dataclass
+class Case:
+    """One invalid input: the arguments (``{out}`` is the output path, in the run's folder),
+    the exit status, and patterns its one-line message must match."""
+
+    id: str
+    args: list[str]
+    code: int
+    says: list[str]
+    out: str | None = "out.svg"  # the target; None when the case writes no file
+    setup: Callable[[Path], None] | None = field(default=None)
+    quick: bool = False  # beyond a documented limit: refused within QUICK seconds
+
+    def argv(self, folder: Path) -> list[str]:
+        return [a.replace("{out}", str(folder / self.out)) if self.out else a for a in self.args]
+
+
+def g(*args: str) -> list[str]:
+    """A gear command writing to the case's output."""
+    return ["gear", *args, "-o", "{out}"]
+
+
+def mod_range(opt: str = "'-m' / '--module'") -> list[str]:
+    return [re.escape(opt), r"0\.01 to 1000 mm"]
+
+
+Z_RANGE = [re.escape("'-z' / '--teeth'"), "3 to 20000"]
+A_RANGE = [re.escape("'-a' / '--pressure-angle'"), "10 to 35 degrees"]
+
+CASES = [
+    # Non-numbers.
+    Case("module-word", g("-m", "abc", "-z", "17"), 2, [*mod_range(), "not a number|abc"]),
+    Case("module-empty", g("-m", "", "-z", "17"), 2, mod_range()),
+    Case("module-unit", g("-m", "3mm", "-z", "17"), 2, mod_range()),
+    Case("teeth-word", g("-m", "3", "-z", "many"), 2, [re.escape("'-z' / '--teeth'")]),
+    Case("teeth-fraction", g("-m", "3", "-z", "17.5"), 2, [re.escape("'-z' / '--teeth'")]),
+    Case("angle-word", g("-m", "3", "-z", "17", "-a", "steep"), 2, A_RANGE),
+    Case("shift-word", g("-m", "3", "-z", "17", "--shift", "lots"), 2, ["--shift", r"-1\.5 to 1\.5"]),
+    Case(
+        "keyway-word",
+        g("-m", "2", "-z", "40", "--bore", "10", "--keyway", "wide"),
+        2,
+        ["--keyway", "WxH|auto"],
+    ),
+    Case("sheet-word", g("-m", "2", "-z", "40", "--sheet", "big"), 2, ["--sheet", "WxH"]),
+    # NaN and infinities.
+    Case("module-nan", g("-m", "nan", "-z", "17"), 2, mod_range()),
+    Case("module-inf", g("-m", "inf", "-z", "17"), 2, mod_range()),
+    Case("module-minus-inf", g("-m", "-inf", "-z", "17"), 2, mod_range()),
+    Case("angle-nan", g("-m", "3", "-z", "17", "-a", "nan"), 2, A_RANGE),
+    Case("backlash-inf", g("-m", "3", "-z", "17", "--backlash", "inf"), 2, ["--backlash", "0 to 1000 mm"]),
+    Case("kerf-nan", g("-m", "3", "-z", "17", "--kerf", "NaN"), 2, ["--kerf", "0 to 5 mm"]),
+    Case(
+        "tolerance-overflow",
+        g("-m", "3", "-z", "17", "--tolerance", "1e400"),
+        2,
+        ["--tolerance", "1e-06 to 0.1 mm"],
+    ),
+    # Negatives.
+    Case("module-negative", g("-m", "-3", "-z", "17"), 2, mod_range()),
+    Case("teeth-negative", g("-m", "3", "-z", "-17"), 2, Z_RANGE),
+    Case("bore-negative", g("-m", "3", "-z", "17", "--bore", "-5"), 2, ["--bore", "more than 0"]),
+    Case("kerf-negative", g("-m", "3", "-z", "17", "--kerf", "-0.1"), 2, ["--kerf", "0 to 5 mm"]),
+    Case("shift-below", g("-m", "3", "-z", "17", "--shift", "-2"), 2, ["--shift", r"-1\.5 to 1\.5"]),
+    Case("holes-negative", g("-m", "2", "-z", "40", "--holes", "-4"), 2, ["--holes", "0 to 1000"]),
+    # Zero.
+    Case("module-zero", g("-m", "0", "-z", "17"), 2, mod_range()),
+    Case("teeth-zero", g("-m", "3", "-z", "0"), 2, Z_RANGE),
+    Case(
+        "tolerance-zero", g("-m", "3", "-z", "17", "--tolerance", "0"), 2, ["--tolerance", "1e-06 to 0.1 mm"]
+    ),
+    Case("precision-zero", g("-m", "3", "-z", "17", "--precision", "0"), 2, ["--precision", "1 to 12"]),
+    Case("rack-teeth-zero", ["rack", "-m", "2", "--teeth", "0", "-o", "{out}"], 2, ["--teeth", "1 to 10000"]),
+    Case(
+        "planets-zero",
+        ["planetary", "-m", "2", "--sun", "18", "--ring", "54", "--planets", "0", "-o", "{out}"],
+        2,
+        ["--planets", "1 to 64"],
+    ),
+    Case(
+        "diametral-pitch-zero",
+        g("--diametral-pitch", "0", "-z", "17"),
+        2,
+        ["--diametral-pitch", "0.0254 to 2540"],
+    ),
+    # Absurd sizes, beyond the documented limits: refused at once, never attempted.
+    Case("teeth-1e7", g("-m", "1", "-z", "10000000"), 2, Z_RANGE, quick=True),
+    Case("module-1e-9", g("-m", "1e-9", "-z", "17"), 2, mod_range(), quick=True),
+    Case("module-1e6", g("-m", "1e6", "-z", "17"), 2, mod_range(), quick=True),
+    Case(
+        "rack-1e7",
+        ["rack", "-m", "1", "--teeth", "10000000", "-o", "{out}"],
+        2,
+        ["--teeth", "1 to 10000"],
+        quick=True,
+    ),
+    Case(
+        "planets-1e6",
+        ["planetary", "-m", "1", "--sun", "18", "--ring", "54", "--planets", "1000000", "-o", "{out}"],
+        2,
+        ["--planets", "1 to 64"],
+        quick=True,
+    ),
+    Case(
+        "segments-over-limit",
+        g("-m", "1", "-z", "20000", "--tolerance", "1e-6", "--dxf-curves", "lines", "--format", "dxf"),
+        2,
+        ["tolerance", "segments", "2000000"],
+        quick=True,
+    ),
+    Case(
+        "holes-1e6",
+        g("-m", "2", "-z", "40", "--holes", "1000000", "--hole-diameter", "1", "--hole-circle", "40"),
+        2,
+        ["--holes", "0 to 1000"],
+        quick=True,
+    ),
+    # Contradictory options and geometry that cannot be built.
+    Case("two-sizes", g("-m", "3", "--diametral-pitch", "10", "-z", "17"), 2, ["give the size once"]),
+    Case("no-size", g("-z", "17"), 2, ["module|pitch"]),
+    Case("bore-and-hex", g("-m", "2", "-z", "40", "--bore", "8", "--hex", "6"), 2, ["bore", "hex"]),
+    Case(
+        "ring-with-bore", g("-m", "2", "-z", "40", "--internal", "--bore", "8"), 2, ["bore", "internal|ring"]
+    ),
+    Case("bore-too-big", g("-m", "2", "-z", "30", "--bore", "100"), 1, ["bore", "root diameter"]),
+    Case("pointed-teeth", g("-m", "1", "-z", "6", "--addendum", "2"), 1, ["point", "addendum"]),
+    Case(
+        "animate-dxf",
+        ["pair", "-m", "5", "-z", "24", "--mate", "52", "--animate", "-o", "{out}"],
+        2,
+        ["animate", "SVG"],
+        out="out.dxf",
+    ),
+    Case(
+        "planet-fraction",
+        ["planetary", "-m", "2", "--sun", "18", "--ring", "55", "--planets", "3", "-o", "{out}"],
+        1,
+        ["planet", "whole|fraction|even"],
+    ),
+    Case(
+        "pair-no-mesh",
+        ["pair", "-m", "1", "-z", "20", "--mate", "30", "--backlash", "5", "-o", "{out}"],
+        1,
+        ["backlash|mesh|contact"],
+    ),
+    Case(
+        "precision-below-tolerance",
+        g("-m", "3", "-z", "17", "--tolerance", "1e-6", "--precision", "3"),
+        2,
+        ["precision", "tolerance"],
+    ),
+    # Outputs that cannot be written.
+    Case("unknown-extension", g("-m", "3", "-z", "17"), 2, ["out.png", r"\.svg or \.dxf"], out="out.png"),
+    Case("no-extension", g("-m", "3", "-z", "17"), 2, ["extension"], out="out"),
+    Case(
+        "missing-folder",
+        g("-m", "3", "-z", "17"),
+        1,
+        ["cannot write", "No such file or directory"],
+        out="missing/out.svg",
+    ),
+    Case(
+        "output-is-folder",
+        g("-m", "3", "-z", "17"),
+        1,
+        ["cannot write", "directory"],
+        out="folder.svg",
+        setup=lambda d: (d / "folder.svg").mkdir(),
+    ),
+    Case(
+        "output-under-a-file",
+        g("-m", "3", "-z", "17"),
+        1,
+        ["cannot write", "Not a directory"],
+        out="plain/out.svg",
+        setup=lambda d: (d / "plain").write_bytes(b"a file, not a folder"),
+    ),
+]
+
+
+def case_params() -> list[object]:
+    out = []
+    for c in CASES:
+        out.append(pytest.param(c, False, id=c.id))
+        # Where the target can exist as a file, again with an older file in its place.
+        if c.out is not None and c.setup is None and "/" not in c.out:
+            out.append(pytest.param(c, True, id=f"{c.id}-over-old-file"))
+    return out
+
+
+def check_refused(r: Run, code: int, says: list[str]) -> str:
+    assert r.code == code, f"exit status {r.code}, expected {code}: {r.stderr}"
+    assert "Traceback" not in r.stderr, r.stderr
+    errors = [ln for ln in r.stderr.splitlines() if not ln.startswith("Warning: ")]
+    assert len(errors) == 1, f"not one line: {r.stderr!r}"
+    line = errors[0]
+    assert line.startswith("Error: ") and "internal error" not in line, line
+    for pattern in says:
+        assert re.search(pattern, line), f"{pattern!r} not in {line!r}"
+    return line
+
+
+@pytest.mark.parametrize(("case", "existing"), case_params())
+def test_bad_input_is_refused_cleanly(case: Case, existing: bool, tmp_path: Path) -> None:
+    if case.setup is not None:
+        case.setup(tmp_path)
+    if existing:
+        assert case.out is not None
+        (tmp_path / case.out).write_bytes(OLD)
+    before = snapshot(tmp_path)
+    r = gearsvg(case.argv(tmp_path), tmp_path)
+    check_refused(r, case.code, case.says)
+    assert r.stdout == b""
+    assert snapshot(tmp_path) == before, "a refused run changed its folder"
+    if case.quick:
+        assert r.seconds < QUICK, f"took {r.seconds:.1f} s to refuse"
+
+
+def test_the_matrix_is_large_enough() -> None:
+    assert len(CASES) >= 40
+    assert len({c.id for c in CASES}) == len(CASES)
+
+
+# ------------------------------------------------------------------ the file system says no
+
+
+def test_full_disk_leaves_nothing(tmp_path: Path) -> None:
+    """A file-size limit (``ulimit -f``) stands in for a full disk: the write fails with
+    EFBIG; the run says so in one line, exit 1, removes its temporary file and leaves the
+    older target as it was."""
+    target = tmp_path / "big.svg"
+    target.write_bytes(OLD)
+    before = snapshot(tmp_path)
+    r = gearsvg(["gear", "-m", "1", "-z", "2000", "-o", str(target)], tmp_path, fsize=64 * 1024)
+    check_refused(r, 1, ["cannot write", re.escape(str(target)), "File too large"])
+    assert snapshot(tmp_path) == before
+
+
+def test_full_disk_with_no_old_file(tmp_path: Path) -> None:
+    r = gearsvg(
+        ["gear", "-m", "1", "-z", "2000", "--format", "dxf", "-o", "big.dxf"], tmp_path, fsize=64 * 1024
+    )
+    check_refused(r, 1, ["cannot write", "big.dxf", "File too large"])
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_folder_not_writable(tmp_path: Path) -> None:
+    """A folder the user may not write to.  Root may write anywhere, so as root the run
+    gives up the capabilities that override permissions first (drop_root_overrides)."""
+    folder = tmp_path / "locked"
+    folder.mkdir()
+    (folder / "out.svg").write_bytes(OLD)
+    folder.chmod(0o555)
+    tmp_path.chmod(0o755)
+    try:
+        before = snapshot(folder)
+        r = gearsvg(
+            ["gear", "-m", "3", "-z", "17", "-o", str(folder / "out.svg")], tmp_path, unprivileged=True
+        )
+        check_refused(r, 1, ["cannot write", "out.svg", "Permission denied"])
+        assert snapshot(folder) == before
+        r = gearsvg(
+            ["gear", "-m", "3", "-z", "17", "-o", str(folder / "new.svg")], tmp_path, unprivileged=True
+        )
+        check_refused(r, 1, ["cannot write", "new.svg", "Permission denied"])
+        assert snapshot(folder) == before
+    finally:
+        folder.chmod(0o755)
+
+
+# ------------------------------------------------------------------ killed while writing
+
+
+def test_sigkill_while_writing_leaves_old_file_or_nothing(tmp_path: Path) -> None:
+    """SIGKILL a run that writes a very large gear over an existing file, while it writes:
+    the target then holds the old bytes exactly (os.replace had not run) or the whole new
+    drawing (it had), never a part.  The temporary file, ``.<name>.<random>.tmp`` beside the
+    target (gearsvg/fileio.py), may stay behind: SIGKILL cannot be caught."""
+    target = tmp_path / "huge.svg"
+    target.write_bytes(OLD)
+    # The most teeth there may be: a 38 MB SVG.
+    args = ["gear", "-m", "1", "-z", "20000", "-o", str(target)]
+    p = subprocess.Popen(
+        [sys.executable, "-m", "gearsvg", *args],
+        cwd=tmp_path,
+        env=env(),
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.DEVNULL,
+        stdin=subprocess.DEVNULL,
+        preexec_fn=limits(),
+    )
+    temp = re.compile(r"^\.huge\.svg\..+\.tmp$")
+    seen = None
+    deadline = time.monotonic() + TIMEOUT
+    try:
+        while time.monotonic() < deadline and p.poll() is None:
+            tmps = [f for f in os.listdir(tmp_path) if temp.match(f)]
+            if tmps:
+                seen = tmps[0]
+                break
+            time.sleep(0.0002)
+        assert seen is not None, "the run never started writing (or finished before it was seen)"
+        p.send_signal(signal.SIGKILL)
+    finally:
+        if p.poll() is None:
+            p.kill()
+        p.wait(TIMEOUT)
+    assert p.returncode == -signal.SIGKILL, "the run ended before it could be killed"
+    data = target.read_bytes()
+    assert data == OLD, "the target changed although the run was killed before it finished"
+    left = [f for f in os.listdir(tmp_path) if f != "huge.svg"]
+    assert all(temp.match(f) for f in left), left
