@@ -34,11 +34,11 @@ import numpy as np
 import pytest
 import shapely
 from click.testing import CliRunner
-from hypothesis import assume, example, given, note
+from hypothesis import assume, example, given, note, settings
 from hypothesis import strategies as st
 
 from gearsvg.cli import cli
-from tests.oracle import ExactGear, rack_envelope
+from tests.oracle import ExactGear, rack_envelope, working_center_distance
 from tests.readback import (
     Outline,
     dxf_chain_points,
@@ -110,8 +110,8 @@ def rounded(lo: float, hi: float, decimals: int = 3) -> st.SearchStrategy[float]
 # ------------------------------------------------------------------ contour checks
 
 
-def check_outlines_sound(outlines: list[Outline]) -> None:
-    """Closed exactly, simple, and no two contours touching or crossing."""
+def check_outlines_sound(outlines: list[Outline], apart: bool = True) -> None:
+    """Closed exactly, simple, and (``apart``) no two contours touching or crossing."""
     assert outlines
     rings = []
     for i, o in enumerate(outlines):
@@ -121,7 +121,7 @@ def check_outlines_sound(outlines: list[Outline]) -> None:
             f"contour {i} crosses itself at {shapely.get_coordinates(shapely.boundary(ring))}"
         )
         rings.append(ring)
-    for i in range(len(rings)):
+    for i in range(len(rings) if apart else 0):
         for j in range(i + 1, len(rings)):
             assert not rings[i].intersects(rings[j]), f"contours {i} and {j} touch or cross"
 
@@ -455,12 +455,304 @@ def check_gear(case: GearCase) -> None:
 @example(GearCase(5.0, 42, 20.0, internal=True, kerf=0.2, tolerance=1e-4, dxf_curves="lines"))
 @example(GearCase(1.0, 8, 20.0, root="generated", kerf=0.1, tolerance=1e-5, dxf_curves="spline"))
 @example(GearCase(2.0, 30, 20.0, bore=8.0, hub=("--flat", "1.0"), kerf=0.2, holes=(3.0, 30.0, 4)))
+# Found by hypothesis: a sharp cutting-rack tip (0) divided by zero in the root's error.
+@example(GearCase(1.0, 3, 20.0, rack_tip=0.0, tolerance=0.1))
 # Found by hypothesis: the default two cubics of a 5-tooth ring's long flank are 0.041 µm/mm
 # off, past the 0.03 µm/mm the README once promised everywhere (now: on its grid).
 @example(GearCase(1.0, 5, 14.5, internal=True))
 def test_every_gear_is_sound(case: GearCase) -> None:
     note(" ".join(case.argv()))
     check_gear(case)
+
+
+# ------------------------------------------------------------------ gears in mesh: pairs
+
+#: Drawings of several parts take longer each; fewer examples keep the file's time bounded.
+FEW = 12
+
+
+def both_files(argv: list[str], dxf_curves: str = "arcs") -> tuple[bytes, bytes]:
+    code, err, svg = run([*argv, "--format", "svg", "-o", "-"])
+    assume_built(code, err)
+    code, err, dxf = run([*argv, "--format", "dxf", "--dxf-curves", dxf_curves, "-o", "-"])
+    if code != 0 and "cannot turn" in err:
+        # Gears that overlap as laid out by about the refusal's threshold: the check is on
+        # each file's own drawn curves (cubics, biarcs), which differ by up to a micrometre,
+        # so one format may pass and the other be refused (README, Reliability).  The refusal
+        # must still be clean.
+        assume_built(code, err)
+    assert code == 0, f"the SVG was drawn but not the DXF: {err}"
+    return svg, dxf
+
+
+def check_toothed(o: Outline, g: ExactGear, center: tuple[float, float], d: float, allowed: float) -> None:
+    """Tooth count about ``center`` and the tip circle (the kerf's d outward for a gear,
+    into the ring's space for a ring)."""
+    r = radii(o.points, center)
+    assert sign_changes(r - (g.ra + g.rf) / 2) == 2 * g.z, "wrong number of teeth"
+    if g.internal:
+        assert abs(np.min(r) - (g.ra - d)) <= allowed, (np.min(r), g.ra - d)
+    else:
+        assert abs(np.max(r) - (g.ra + d)) <= allowed, (np.max(r), g.ra + d)
+
+
+def overlap_area(a: Outline, b: Outline, b_is_space: bool) -> float:
+    """Area of ``a`` inside the solid ``b`` (or outside the space ``b`` of a ring)."""
+    pa, pb = shapely.Polygon(a.points), shapely.Polygon(b.points)
+    return float(pa.difference(pb).area if b_is_space else pa.intersection(pb).area)
+
+
+@dataclass(frozen=True)
+class PairCase:
+    m: float
+    z1: int
+    z2: int
+    angle: float
+    internal: bool
+    x1: float
+    x2: float
+    backlash: float
+    by: str
+    tolerance: float | None
+    kerf: float
+
+    def argv(self) -> list[str]:
+        a = ["pair", "-m", num(self.m), "-z", str(self.z1), "--mate", str(self.z2), "-a", num(self.angle)]
+        a += ["--shift", num(self.x1), "--mate-shift", num(self.x2), "--backlash", num(self.backlash)]
+        a += ["--backlash-by", self.by, "--kerf", num(self.kerf)]
+        if self.tolerance is not None:
+            a += ["--tolerance", num(self.tolerance)]
+        return a + (["--internal"] if self.internal else [])
+
+
+@st.composite
+def pair_cases(draw: st.DrawFn) -> PairCase:
+    internal = draw(st.booleans())
+    m = draw(st.one_of(log_uniform(0.01, 1000), log_uniform(0.3, 10)))
+    z1 = draw(st.integers(6, 80))
+    z2 = draw(st.integers(z1 + 8, z1 + 120) if internal else st.integers(6, 150))
+    angle = draw(st.one_of(st.sampled_from([14.5, 20.0, 25.0]), rounded(10, 35, 2)))
+    x1 = draw(st.one_of(st.just(0.0), rounded(-0.5, 1.0, 3)))
+    x2 = draw(st.one_of(st.just(0.0), rounded(-0.5, 1.0, 3)))
+    backlash = draw(st.one_of(st.just(0.0), rounded(0, 0.1, 4).map(lambda b: round(b * m, 6))))
+    by = draw(st.sampled_from(["center", "teeth"]))
+    tolerance = draw(st.one_of(st.none(), log_uniform(1e-5, 0.01, 2)))
+    kerf = draw(st.one_of(st.just(0.0), rounded(0, 0.05, 4).map(lambda k: round(k * m, 6))))
+    return PairCase(m, z1, z2, angle, internal, x1, x2, backlash, by, tolerance, kerf)
+
+
+@settings(max_examples=FEW)
+@given(pair_cases())
+@example(PairCase(5.0, 24, 52, 20.0, False, 0.0, 0.0, 0.2, "center", None, 0.0))  # the article's Fig. 5
+@example(PairCase(5.0, 22, 42, 20.0, True, 0.0, 0.0, 0.2, "center", None, 0.0))  # and Fig. 6
+@example(PairCase(2.0, 10, 30, 20.0, False, 0.5, 0.2, 0.1, "teeth", 1e-4, 0.1))
+def test_every_pair_is_sound(case: PairCase) -> None:
+    """Both gears read back closed and simple, at the textbook working centre distance (an
+    independent bisection on the tooth thicknesses, tests/oracle.py), with their teeth and tip
+    circles, not overlapping, and the same in SVG and DXF."""
+    note(" ".join(case.argv()))
+    svg, dxf = both_files(case.argv())
+    thinning = case.backlash if case.by == "teeth" else 0.0
+    a_exact = working_center_distance(
+        case.m, case.z1, case.z2, case.angle, case.x1, case.x2, case.backlash, thinning, case.internal
+    )
+    g1 = ExactGear(case.m, case.z1, case.angle, x=case.x1, jt=thinning)
+    g2 = ExactGear(case.m, case.z2, case.angle, case.internal, x=case.x2, jt=thinning)
+    e = case.tolerance if case.tolerance is not None else ANY_CUBIC_PER_MODULE["minimax"] * case.m
+    e = max(e, DEFAULT_ROOT_PER_MODULE * case.m)
+    rounding = rounding_mm(decimals_for(case.tolerance))
+    scale = RELATIVE_FLOAT * (a_exact + g2.ra + g2.rf)
+    d = case.kerf / 2
+    sag = SAG * min(e, case.tolerance or DEFAULT_CHORD_MM)
+    out = svg_outlines(svg, sag)
+    # The kerf grows both outlines towards each other: the drawn gears keep apart only while
+    # the backlash exceeds K/cos φ (README, Laser-ready parts).
+    apart = case.backlash >= case.kerf / math.cos(math.radians(case.angle))
+    check_outlines_sound(out, apart)
+    if case.internal:
+        ring, pinion, rim = out
+        assert rim.ring().is_ccw and not ring.ring().is_ccw
+        c2, c1 = (0.0, 0.0), polygon_centroid(pinion.points)
+        distance = c1[0]
+        # The pinion turns inside the ring's space: none of it may lie outside that space.
+        assert (
+            not apart
+            or overlap_area(pinion, ring, True) <= 4 * (e + rounding) * shapely.Polygon(pinion.points).length
+        )
+    else:
+        pinion, mate = out
+        c1, c2 = (0.0, 0.0), polygon_centroid(mate.points)
+        distance = c2[0]
+        assert (
+            not apart
+            or overlap_area(pinion, mate, False) <= 4 * (e + rounding) * shapely.Polygon(pinion.points).length
+        )
+    note(f"centre distance {distance!r}, textbook {a_exact!r}")
+    # A z-fold symmetric outline's centroid is its centre, to the rounding of its points.
+    assert abs(distance - a_exact) <= 4 * (rounding + e) + scale, (distance, a_exact)
+    assert abs(c1[1] if case.internal else c2[1]) <= 4 * (rounding + e) + scale
+    allowed = rounding + scale + 2 * (rounding + e)  # the measured centre's own error too
+    check_toothed(pinion, g1, c1, d, allowed)
+    check_toothed(ring if case.internal else mate, g2, c2, d, allowed)
+    e_dxf = case.tolerance if case.tolerance is not None else DEFAULT_CHORD_MM
+    dxf_out = dxf_outlines(dxf, sag)
+    check_outlines_sound(dxf_out, apart)
+    check_same_geometry(out, dxf_out, e + e_dxf + 2 * rounding + scale, sag)
+
+
+# ------------------------------------------------------------------ planetary sets
+
+
+@st.composite
+def planetary_argv(draw: st.DrawFn) -> tuple[list[str], float, int, int, int, float, float]:
+    m = draw(st.one_of(log_uniform(0.05, 100), log_uniform(0.5, 5)))
+    sun = draw(st.integers(6, 30))
+    planet = draw(st.integers(6, 30))
+    ring = sun + 2 * planet
+    n = draw(st.sampled_from([k for k in range(1, 9) if (sun + ring) % k == 0]))
+    angle = draw(st.one_of(st.just(20.0), rounded(14.5, 30, 2)))
+    backlash = draw(st.one_of(st.just(0.0), rounded(0, 0.1, 4).map(lambda b: round(b * m, 6))))
+    argv = ["planetary", "-m", num(m), "--sun", str(sun), "--ring", str(ring), "--planets", str(n)]
+    argv += ["-a", num(angle), "--backlash", num(backlash)]
+    return argv, m, sun, ring, n, angle, backlash
+
+
+@settings(max_examples=FEW)
+@given(planetary_argv())
+@example(
+    (["planetary", "-m", "2", "--sun", "18", "--ring", "54", "--planets", "3"], 2.0, 18, 54, 3, 20.0, 0.08)
+)
+# Found by hypothesis: the set's ring is turned, and the SVG wrote its rim as two half arcs
+# whose rounded end points lay 4.6 µm closer than the written diameter; readers then moved
+# each half's centre 0.011 mm sideways (fixed in gearsvg/writers/svg.py).
+@example(
+    (["planetary", "-m", "1", "--sun", "30", "--ring", "42", "--planets", "1"], 1.0, 30, 42, 1, 20.0, 0.04)
+)
+# Found by hypothesis: the SVG is drawn but the DXF's biarcs overlap as laid out (refused).
+@example(
+    (
+        ["planetary", "-m", "1", "--sun", "6", "--ring", "66", "--planets", "1", "--backlash", "0"],
+        1.0,
+        6,
+        66,
+        1,
+        20.0,
+        0.0,
+    )
+)
+def test_every_planetary_set_is_sound(case: tuple[list[str], float, int, int, int, float, float]) -> None:
+    """Ring, sun and planets read back closed, simple and apart; each has its teeth and tip
+    circle; the planets sit on the carrier radius m(sun + planet)/2, equally spaced; the SVG
+    and the DXF agree."""
+    argv, m, sun, ring_z, n, angle, backlash = case
+    note(" ".join(argv))
+    svg, dxf = both_files(argv)
+    planet_z = (ring_z - sun) // 2
+    e = max(ANY_CUBIC_PER_MODULE["minimax"], DEFAULT_ROOT_PER_MODULE) * m
+    rounding = rounding_mm(5)
+    out = svg_outlines(svg, SAG * e)
+    check_outlines_sound(out)
+    assert len(out) == n + 3
+    ring, sun_o, *planets, _rim = out
+    carrier = m * (sun + planet_z) / 2
+    scale = RELATIVE_FLOAT * m * ring_z
+    allowed = rounding + scale + 2 * (rounding + e)
+    check_toothed(sun_o, ExactGear(m, sun, angle, jt=backlash), (0.0, 0.0), 0.0, allowed)
+    check_toothed(ring, ExactGear(m, ring_z, angle, True, jt=backlash), (0.0, 0.0), 0.0, allowed)
+    angles = []
+    for p in planets:
+        c = polygon_centroid(p.points)
+        assert abs(math.hypot(*c) - carrier) <= 4 * (rounding + e) + scale, (math.hypot(*c), carrier)
+        angles.append(math.atan2(c[1], c[0]))
+        check_toothed(p, ExactGear(m, planet_z, angle, jt=backlash), c, 0.0, allowed)
+        assert overlap_area(p, sun_o, False) <= 4 * (e + rounding) * shapely.Polygon(p.points).length
+        assert overlap_area(p, ring, True) <= 4 * (e + rounding) * shapely.Polygon(p.points).length
+    steps = sorted((b - angles[0]) % (2 * math.pi) for b in angles)
+    for k, a in enumerate(steps):
+        assert abs(a - 2 * math.pi * k / n) * carrier <= 4 * (rounding + e) + scale, (
+            "planets not equally spaced"
+        )
+    dxf_out = dxf_outlines(dxf, SAG * e)
+    check_outlines_sound(dxf_out)
+    check_same_geometry(out, dxf_out, e + DEFAULT_CHORD_MM + 2 * rounding + scale, SAG * e)
+
+
+# ------------------------------------------------------------------ racks
+
+
+@dataclass(frozen=True)
+class RackCase:
+    m: float
+    teeth: int
+    angle: float
+    shift: float
+    backlash: float
+    height: float | None
+    kerf: float
+
+    def argv(self) -> list[str]:
+        a = ["rack", "-m", num(self.m), "--teeth", str(self.teeth), "-a", num(self.angle)]
+        a += ["--shift", num(self.shift), "--backlash", num(self.backlash), "--kerf", num(self.kerf)]
+        return a + (["--height", num(self.height)] if self.height is not None else [])
+
+
+@st.composite
+def rack_cases(draw: st.DrawFn) -> RackCase:
+    m = draw(st.one_of(log_uniform(0.01, 1000), log_uniform(0.3, 10)))
+    return RackCase(
+        m,
+        draw(st.one_of(st.integers(1, 12), st.integers(1, 300))),
+        draw(st.one_of(st.sampled_from([14.5, 20.0, 25.0]), rounded(10, 35, 2))),
+        draw(st.one_of(st.just(0.0), rounded(-1.5, 1.5, 3))),
+        draw(st.one_of(st.just(0.0), rounded(0, 0.1, 4).map(lambda b: round(b * m, 6)))),
+        draw(st.one_of(st.none(), rounded(0.2, 5, 3).map(lambda h: min(1000.0, round(h * m, 4))))),
+        draw(st.one_of(st.just(0.0), rounded(0, 0.1, 4).map(lambda k: min(5.0, round(k * m, 6))))),
+    )
+
+
+@settings(max_examples=FEW * 2)
+@given(rack_cases())
+@example(RackCase(2.0, 20, 20.0, 0.0, 0.0, None, 0.0))
+@example(RackCase(1.0, 7, 25.0, 0.4, 0.05, 3.0, 0.1))
+def test_every_rack_is_sound(case: RackCase) -> None:
+    """One closed simple outline with its teeth, its tip, root and base lines where ISO 53
+    puts them (raised by x·m, the kerf's d outward), straight flanks at the pressure angle
+    m(π/4 + x·tan φ) − B/4 from each tooth's centre line on the pitch line, and the same
+    outline in SVG and DXF."""
+    note(" ".join(case.argv()))
+    svg, dxf = both_files(case.argv())
+    m, d, a = case.m, case.kerf / 2, math.radians(case.angle)
+    rounding = rounding_mm(5)
+    scale = RELATIVE_FLOAT * m * (case.teeth + 10)
+    out = svg_outlines(svg, SAG * DEFAULT_CHORD_MM)
+    check_outlines_sound(out)
+    assert len(out) == 1
+    pts = out[0].points
+    # The reader gives a line by its ends: put points along each piece to test the flanks.
+    t = np.linspace(0.0, 1.0, 8, endpoint=False)[:, None, None]
+    dense = (pts[None, :, :] * (1 - t) + np.roll(pts, -1, axis=0)[None, :, :] * t).reshape(-1, 2)
+    y_tip, y_root = (1 + case.shift) * m, -(1.25 - case.shift) * m
+    height = case.height if case.height is not None else 2 * m
+    assert abs(pts[:, 1].max() - (y_tip + d)) <= rounding + scale
+    assert abs(pts[:, 1].min() - (y_root - height - d)) <= rounding + scale
+    pitch = math.pi * m
+    assert abs(pts[:, 0].max() - pts[:, 0].min() - (case.teeth * pitch + 2 * d)) <= 2 * rounding + scale
+    assert sign_changes(pts[:, 1] - (y_tip + y_root) / 2) == 2 * case.teeth, "wrong number of teeth"
+    # Straight flanks: between the root round (at most 0.38·m above the root line, and the
+    # kerf's d) and the tip line, every point is d from its tooth's nearest flank line.
+    band = dense[(dense[:, 1] > y_root + 0.38 * m + d + 1e-9 * m) & (dense[:, 1] < y_tip - 1e-9 * m)]
+    x0 = pts[:, 0].min() + d
+    half = m * (math.pi / 4 + case.shift * math.tan(a)) - case.backlash / 4
+    k = np.floor((band[:, 0] - x0) / pitch)
+    across = np.abs(band[:, 0] - (x0 + (k + 0.5) * pitch))
+    dist = (across - (half - band[:, 1] * math.tan(a))) * math.cos(a)
+    assert len(band) >= 2 * case.teeth or y_tip - y_root - 0.38 * m - d < 1e-6 * m
+    worst = float(np.max(np.abs(dist - d))) if len(band) else 0.0
+    note(f"flanks: {len(band)} points, worst {worst:.3g} mm")
+    assert worst <= rounding + scale, f"flank off its line by {worst:.4g} mm"
+    dxf_out = dxf_outlines(dxf, SAG * DEFAULT_CHORD_MM)
+    check_outlines_sound(dxf_out)
+    check_same_geometry(out, dxf_out, 2 * rounding + scale, SAG * DEFAULT_CHORD_MM)
 
 
 # ------------------------------------------------------------------ refusals are clean
