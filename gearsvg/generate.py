@@ -32,8 +32,10 @@ then the fillet up to that crossing, and the involute above it; the crossing is 
 
 from __future__ import annotations
 
+import bisect
 import itertools
 import math
+from collections.abc import Callable
 from functools import lru_cache
 from typing import TYPE_CHECKING, NamedTuple
 
@@ -152,38 +154,86 @@ def _derivative(rack: Rack, phi: float, d: float, span: float) -> Vec:
     return Vec((b.x - a.x) / (2 * h), (b.y - a.y) / (2 * h))
 
 
-def fit_curve(f: object, df: object, t0: float, t1: float, tolerance: float, depth: int = 0) -> list[Cubic]:
+Point = tuple[float, float]
+
+
+def _envelope_functions(
+    rack: Rack, d: float, span: float
+) -> tuple[Callable[[float], Point], Callable[[float], Point]]:
+    """Fast (f, f′) of E(φ) offset by d, as (x, y) pairs, for :func:`fit_curve`.
+
+    The same floating-point operations, in the same order, as :func:`envelope` and
+    :func:`_derivative`, so the fitted cubics are bit for bit the same; only the Vec objects
+    and calls in between are gone.
+    """
+    cos, sin, hypot = math.cos, math.sin, math.hypot
+    r, hc, rho_d = rack.r, rack.h_c, rack.rho - d
+    s0, sigma_c = rack.s0, rack.sigma_c
+    h = 1e-6 * span
+    h2 = 2 * h
+
+    def f(phi: float) -> Point:
+        c, s = cos(phi), sin(phi)
+        along = s0 + sigma_c - r * phi
+        cx, cy = r * c, r * s
+        tx = cx - along * s - hc * c
+        ty = cy + along * c - hc * s
+        ux, uy = cx - tx, cy - ty
+        k = rho_d / hypot(ux, uy)
+        return (tx - k * ux, ty - k * uy)
+
+    def df(phi: float) -> Point:
+        ax, ay = f(phi - h)
+        bx, by = f(phi + h)
+        return ((bx - ax) / h2, (by - ay) / h2)
+
+    return f, df
+
+
+def fit_curve(
+    f: Callable[[float], Point],
+    df: Callable[[float], Point],
+    t0: float,
+    t1: float,
+    tolerance: float,
+    depth: int = 0,
+) -> list[Cubic]:
     """G1 cubics within ``tolerance`` of a smooth curve f(t), t0 → t1 (derivative df).
 
     Each piece is the cubic Hermite interpolant in t (P1 = P0 + f′(t0)·Δt/3, P2 = P3 − f′(t1)·Δt/3),
     so neighbours share end points and tangent directions; a piece whose distance from the
     curve exceeds the tolerance (measured by projecting its points onto the curve) is halved.
+    ``f`` and ``df`` return points as (x, y) pairs (a Vec is one).
     """
-    assert callable(f) and callable(df)
-    p0, p3 = f(t0), f(t1)
+    hypot = math.hypot
+    p0x, p0y = f(t0)
+    p3x, p3y = f(t1)
     dt = t1 - t0
-    d0, d3 = df(t0), df(t1)
-    c = Cubic(
-        p0,
-        Vec(p0.x + d0.x * dt / 3, p0.y + d0.y * dt / 3),
-        Vec(p3.x - d3.x * dt / 3, p3.y - d3.y * dt / 3),
-        p3,
-    )
+    d0x, d0y = df(t0)
+    d3x, d3y = df(t1)
+    p1x, p1y = p0x + d0x * dt / 3, p0y + d0y * dt / 3
+    p2x, p2y = p3x - d3x * dt / 3, p3y - d3y * dt / 3
     worst = 0.0
     for k in range(1, 16):
-        q = c.point(k / 16)
+        # q = B(k/16), as Cubic.point computes it.
+        t = k / 16
+        u = 1.0 - t
+        b0, b1, b2, b3 = u * u * u, 3.0 * u * u * t, 3.0 * u * t * t, t * t * t
+        qx = b0 * p0x + b1 * p1x + b2 * p2x + b3 * p3x
+        qy = b0 * p0y + b1 * p1y + b2 * p2y + b3 * p3y
         tau = t0 + dt * k / 16
         for _ in range(8):  # Newton on (f(τ) − q)·f′(τ) = 0
-            p, dp = f(tau), df(tau)
-            g = (p.x - q.x) * dp.x + (p.y - q.y) * dp.y
-            gg = dp.x * dp.x + dp.y * dp.y
+            px, py = f(tau)
+            dpx, dpy = df(tau)
+            g = (px - qx) * dpx + (py - qy) * dpy
+            gg = dpx * dpx + dpy * dpy
             if gg == 0.0:
                 break
             tau -= g / gg
-        p = f(tau)
-        worst = max(worst, math.hypot(p.x - q.x, p.y - q.y))
+        px, py = f(tau)
+        worst = max(worst, hypot(px - qx, py - qy))
     if worst <= tolerance or depth >= 20:
-        return [c]
+        return [Cubic(Vec(p0x, p0y), Vec(p1x, p1y), Vec(p2x, p2y), Vec(p3x, p3y))]
     mid = (t0 + t1) / 2.0
     return fit_curve(f, df, t0, mid, tolerance, depth + 1) + fit_curve(f, df, mid, t1, tolerance, depth + 1)
 
@@ -200,13 +250,14 @@ class GeneratedFillet(NamedTuple):
     corner: Vec | None
 
 
-def _involute_gap(rack: Rack, phi: float, d: float, rb: float, origin: float) -> float | None:
-    """Polar angle of E(φ) less that of the offset involute at the same radius (None below rb)."""
-    e = envelope(rack, phi, d)
-    r = math.hypot(e.x, e.y)
+def _involute_gap(f: Callable[[float], Point], phi: float, rb: float, origin: float) -> float | None:
+    """Polar angle of E(φ) = f(φ) less that of the offset involute at the same radius (None
+    below rb)."""
+    ex, ey = f(phi)
+    r = math.hypot(ex, ey)
     if r <= rb:
         return None
-    a = math.atan2(e.y, e.x) - (origin + polar_angle(rb, r))
+    a = math.atan2(ey, ex) - (origin + polar_angle(rb, r))
     return (a + math.pi) % (2 * math.pi) - math.pi
 
 
@@ -218,8 +269,10 @@ def _crossing(rack: Rack, lo: float, hi: float, d: float, rb: float, origin: flo
     the involute starts: the crossing is then at the base circle.
     """
 
+    f, _ = _envelope_functions(rack, d, 1.0)
+
     def above(phi: float) -> bool:  # the fillet has crossed (or left the involute's range)
-        g = _involute_gap(rack, phi, d, rb, origin)
+        g = _involute_gap(f, phi, rb, origin)
         return g is None or g > 0.0
 
     steps = 400
@@ -270,12 +323,7 @@ def generated_fillet(rack: Rack, rb: float, origin: float, d: float, tolerance: 
         corner = envelope(rack, phi_j, 0.0)
     span = hi - phi_j
 
-    def f(t: float) -> Vec:
-        return envelope(rack, t, d)
-
-    def df(t: float) -> Vec:
-        return _derivative(rack, t, d, span)
-
+    f, df = _envelope_functions(rack, d, span)
     # Fit from the root upwards, so that the pieces run as the half profile does.
     down = fit_curve(f, df, phi_j, hi, tolerance)
     up = tuple(c.reversed() for c in reversed(down))
@@ -322,8 +370,9 @@ def choose_root(spec: GearSpec) -> str:
         return "generated"
     a_arc, a_gen = _profile(arc.segments), _profile(gen.segments)
     eps = ROOT_CHOICE_TOLERANCE_PER_MODULE * spec.module_mm
+    angle_at = _interpolator(a_arc)
     for r, ang in a_gen:
-        other = _angle_at(a_arc, r)
+        other = angle_at(r)
         if other is not None and (ang - other) * r > eps:
             return "generated"
     return "arc"
@@ -347,11 +396,29 @@ def _profile(segments: object) -> list[tuple[float, float]]:
     return out
 
 
-def _angle_at(profile: list[tuple[float, float]], r: float) -> float | None:
-    for (r0, a0), (r1, a1) in itertools.pairwise(profile):
+def _angle_at(profile: list[tuple[float, float]], r: float, start: int = 0) -> float | None:
+    """The polar angle at radius r, interpolated in the first piece of ``profile`` (from
+    piece ``start`` on) whose radii span r."""
+    for (r0, a0), (r1, a1) in itertools.pairwise(profile[start:]):
         if min(r0, r1) <= r <= max(r0, r1) and r1 != r0:
             return a0 + (a1 - a0) * (r - r0) / (r1 - r0)
     return None
+
+
+def _interpolator(profile: list[tuple[float, float]]) -> Callable[[float], float | None]:
+    """``r ↦ _angle_at(profile, r)``, found by bisection when the radii never decrease.
+
+    Then every piece before the one ending at the first radius ≥ r lies wholly below r, so
+    the linear search may start there and finds the same piece.
+    """
+    radii = [r for r, _ in profile]
+    if any(b < a for a, b in itertools.pairwise(radii)):
+        return lambda r: _angle_at(profile, r)
+
+    def angle_at(r: float) -> float | None:
+        return _angle_at(profile, r, max(bisect.bisect_left(radii, r) - 1, 0))
+
+    return angle_at
 
 
 def undercut_free_shift(

@@ -30,6 +30,7 @@ cubic over a roll-angle interval [θ0, θ1]:
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from functools import lru_cache
 from math import comb
 
@@ -140,17 +141,45 @@ def _g1_cubic(theta0: float, theta1: float, a: float, b: float) -> Cubic:
     return Cubic(p0, Vec(p0.x + a * t0.x, p0.y + a * t0.y), Vec(p3.x - b * t3.x, p3.y - b * t3.y), p3)
 
 
-def _err(c: Cubic, t: float) -> float:
-    return deviation(c.point(t))
+def _error_function(c: Cubic) -> Callable[[float], float]:
+    """e(t) = deviation(c.point(t)) from the unit standard involute, as a fast closure.
+
+    The same floating-point operations as :meth:`Cubic.point` and :func:`deviation` with
+    Rb = 1, origin 0 and sense +1 (whose factors 1 and terms 0 change no bits), without the
+    Vec objects and calls in between: the fits depend on every bit of it.
+    """
+    (x0, y0), (x1, y1), (x2, y2), (x3, y3) = c
+    hypot, atan2, sqrt, atan = math.hypot, math.atan2, math.sqrt, math.atan
+    pi = math.pi
+    two_pi = 2.0 * math.pi
+
+    def err(t: float) -> float:
+        if t == 0.0:
+            px, py = x0, y0
+        elif t == 1.0:
+            px, py = x3, y3
+        else:
+            u = 1.0 - t
+            b0, b1, b2, b3 = u * u * u, 3.0 * u * u * t, 3.0 * u * t * t, t * t * t
+            px = b0 * x0 + b1 * x1 + b2 * x2 + b3 * x3
+            py = b0 * y0 + b1 * y1 + b2 * y2 + b3 * y3
+        r = hypot(px, py)
+        phi = atan2(py, px)
+        th = 0.0 if r <= 1.0 else sqrt(r * r - 1.0)
+        return -((phi - (th - atan(th)) + pi) % two_pi - pi)
+
+    return err
 
 
-def _refine_extremum(c: Cubic, lo: float, mid: float, hi: float, sign: float) -> tuple[float, float]:
+def _refine_extremum(
+    err: Callable[[float], float], lo: float, mid: float, hi: float, sign: float
+) -> tuple[float, float]:
     """Refine an extremum of sign·e(t) bracketed by lo < mid < hi; returns (t, e).
 
     Successive parabolic interpolation through the three best points, falling back to
     halving the larger side when the vertex leaves the bracket.
     """
-    fa, fm, fb = sign * _err(c, lo), sign * _err(c, mid), sign * _err(c, hi)
+    fa, fm, fb = sign * err(lo), sign * err(mid), sign * err(hi)
     a, m, b = lo, mid, hi
     for _ in range(MINIMAX_REFINE_STEPS):
         den = (m - a) * (fm - fb) - (m - b) * (fm - fa)
@@ -159,7 +188,7 @@ def _refine_extremum(c: Cubic, lo: float, mid: float, hi: float, sign: float) ->
             x = m - 0.5 * ((m - a) ** 2 * (fm - fb) - (m - b) ** 2 * (fm - fa)) / den
         if not (a < x < b) or abs(x - m) < 1e-12:
             x = (m + b) / 2.0 if (b - m) > (m - a) else (a + m) / 2.0
-        fx = sign * _err(c, x)
+        fx = sign * err(x)
         if fx > fm:
             if x > m:
                 a, fa = m, fm
@@ -177,14 +206,15 @@ def _refine_extremum(c: Cubic, lo: float, mid: float, hi: float, sign: float) ->
 
 def _extrema(c: Cubic, n: int = MINIMAX_GRID) -> list[tuple[float, float]]:
     """Interior local extrema (t, e) of the signed error of cubic c, in order of t."""
+    err = _error_function(c)
     ts = [i / n for i in range(n + 1)]
-    es = [0.0] + [_err(c, t) for t in ts[1:-1]] + [0.0]
+    es = [0.0] + [err(t) for t in ts[1:-1]] + [0.0]
     out = []
     for i in range(1, n):
         e = es[i]
         if (e >= es[i - 1] and e > es[i + 1]) or (e <= es[i - 1] and e < es[i + 1]):
             sign = 1.0 if e > 0 else -1.0
-            out.append(_refine_extremum(c, ts[i - 1], ts[i], ts[i + 1], sign))
+            out.append(_refine_extremum(err, ts[i - 1], ts[i], ts[i + 1], sign))
     return out
 
 
@@ -205,14 +235,14 @@ def _least_squares_lengths(theta0: float, theta1: float) -> tuple[float, float]:
     h = 1e-7 * chord
     ts = [i / MINIMAX_GRID for i in range(1, MINIMAX_GRID)]
     for _ in range(6):
-        c = _g1_cubic(theta0, theta1, a, b)
-        ca = _g1_cubic(theta0, theta1, a + h, b)
-        cb = _g1_cubic(theta0, theta1, a, b + h)
+        err = _error_function(_g1_cubic(theta0, theta1, a, b))
+        err_a = _error_function(_g1_cubic(theta0, theta1, a + h, b))
+        err_b = _error_function(_g1_cubic(theta0, theta1, a, b + h))
         saa = sab = sbb = sae = sbe = 0.0
         for t in ts:
-            e = _err(c, t)
-            ga = (_err(ca, t) - e) / h
-            gb = (_err(cb, t) - e) / h
+            e = err(t)
+            ga = (err_a(t) - e) / h
+            gb = (err_b(t) - e) / h
             saa += ga * ga
             sab += ga * gb
             sbb += gb * gb
@@ -255,10 +285,10 @@ def minimax_cubic(theta0: float, theta1: float) -> Cubic:
         if max(abs(f1), abs(f2)) <= MINIMAX_EQUIOSCILLATION * worst:
             break
         h = 1e-7 * chord
-        ca = _g1_cubic(theta0, theta1, a + h, b)
-        cb = _g1_cubic(theta0, theta1, a, b + h)
-        ga = [(_err(ca, t) - e) / h for t, e in ex]
-        gb = [(_err(cb, t) - e) / h for t, e in ex]
+        err_a = _error_function(_g1_cubic(theta0, theta1, a + h, b))
+        err_b = _error_function(_g1_cubic(theta0, theta1, a, b + h))
+        ga = [(err_a(t) - e) / h for t, e in ex]
+        gb = [(err_b(t) - e) / h for t, e in ex]
         j11, j12 = ga[0] + ga[1], gb[0] + gb[1]
         j21, j22 = ga[1] + ga[2], gb[1] + gb[2]
         det = j11 * j22 - j12 * j21

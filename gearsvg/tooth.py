@@ -17,6 +17,8 @@ with U the mirror image of H, reversed.  The fillets are in :mod:`gearsvg.fillet
 from __future__ import annotations
 
 import math
+from dataclasses import replace
+from functools import lru_cache
 from typing import NamedTuple
 
 from . import fillet
@@ -336,11 +338,22 @@ def tooth_period(spec: GearSpec, offset_mm: float = 0.0) -> ToothPeriod:
 
     ``offset_mm`` (d ≥ 0, half the kerf) moves the contour into the waste: outwards for an
     external gear, into the ring's space for a ring.
+
+    Periods are kept (a few dozen, by spec with its root form resolved): choosing an "auto"
+    root builds both forms, and the chosen one is then not built again.
     """
+    form = root_form(spec)
+    if spec.root != form:
+        spec = replace(spec, root=form)
+    return _tooth_period(spec, offset_mm)
+
+
+@lru_cache(maxsize=64)
+def _tooth_period(spec: GearSpec, offset_mm: float) -> ToothPeriod:
     d = offset_mm
     if spec.internal:
         half, flank, cubics = _internal_half(spec, d)
-    elif root_form(spec) == "generated":
+    elif spec.root == "generated":
         half, flank, cubics = _generated_half(spec, d)
     else:
         half, flank, cubics = _external_half(spec, d)
