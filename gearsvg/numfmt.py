@@ -2,13 +2,17 @@
 
 Fixed decimals, correctly rounded by Python's own float formatting (the same digits on every
 platform and in every locale), trailing zeros and a bare point dropped, and no "-0".
+
+:func:`fmt_many` and :func:`quantize` are the fast forms that the writers use for long runs
+of coordinates; they give exactly what :func:`fmt` gives (tests/test_numfmt.py checks it).
 """
 
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 
-__all__ = ["DEFAULT_DECIMALS", "fmt", "fmt_mm", "quantize"]
+__all__ = ["DEFAULT_DECIMALS", "fmt", "fmt_many", "fmt_mm", "quantize"]
 
 #: Decimals of a millimetre coordinate by default: 5, i.e. 10 nm, below every fit's error.
 DEFAULT_DECIMALS = 5
@@ -26,9 +30,39 @@ def fmt(x: float, decimals: int = DEFAULT_DECIMALS) -> str:
     return s
 
 
+def fmt_many(values: Sequence[float], decimals: int = DEFAULT_DECIMALS) -> list[str]:
+    """``[fmt(x, decimals) for x in values]``, the same strings, made in a few passes.
+
+    ``"%.Nf" % x`` is the same correctly rounded formatting as ``f"{x:.Nf}"``; with N ≥ 1 every
+    finite value's text has a point, so the zeros stripped are always decimals.
+    """
+    if not values:
+        return []
+    spec = f"%.{decimals}f"
+    text = ((spec + " ") * len(values)) % tuple(values)
+    if "n" in text:  # "nan" or "inf": let fmt say which value
+        for x in values:
+            fmt(x, decimals)
+    out = text.split(" ")
+    out.pop()
+    if decimals > 0:
+        out = [s.rstrip("0").rstrip(".") for s in out]
+    if "-0" in out:
+        out = ["0" if s == "-0" else s for s in out]
+    return out
+
+
 def quantize(x: float, decimals: int = DEFAULT_DECIMALS) -> float:
-    """``x`` rounded as :func:`fmt` writes it, as a float (for libraries that write floats)."""
-    return float(fmt(x, decimals))
+    """``x`` rounded as :func:`fmt` writes it, as a float (for libraries that write floats).
+
+    ``round`` rounds the exact binary value correctly to ``decimals`` places, as the
+    formatting does, and reads it back correctly rounded: the float of fmt's text.  Only the
+    sign of a zero differs, and fmt writes no "-0".
+    """
+    if not math.isfinite(x):
+        raise ValueError(f"cannot write the non-finite number {x!r}")
+    v = round(x, decimals)
+    return v if v != 0.0 else 0.0
 
 
 def fmt_mm(x: float) -> str:

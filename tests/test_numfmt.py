@@ -7,7 +7,7 @@ import math
 
 import pytest
 
-from gearsvg.numfmt import fmt, fmt_mm, quantize
+from gearsvg.numfmt import fmt, fmt_many, fmt_mm, quantize
 
 
 @pytest.mark.parametrize(
@@ -51,3 +51,44 @@ def test_quantize_and_messages() -> None:
     assert quantize(1.2345678, 3) == 1.235
     assert fmt_mm(21.75) == "21.75"
     assert fmt_mm(1e-6) == "1e-06"
+
+
+def _awkward_numbers() -> list[float]:
+    """Values whose text is easy to get wrong: ties, zeros of both signs, tiny, huge, near
+    the rounding of every decimal place, subnormal; and a seeded spread of ordinary ones."""
+    import random
+
+    rnd = random.Random(20240607)
+    xs = [0.0, -0.0, 5e-324, -5e-324, 1e-300, 1e300, -1e300, 0.5, -0.5, 0.125, 2.5, -2.5, 1e15, 1e16]
+    for d in range(13):
+        step = 10.0**-d
+        xs += [step / 2, -step / 2, step / 2 * (1 + 1e-12), 0.49999 * step, -0.50001 * step, 9.5 * step]
+    xs += [rnd.uniform(-1000.0, 1000.0) for _ in range(4000)]
+    xs += [rnd.uniform(-1.0, 1.0) * 10.0 ** rnd.randint(-14, 9) for _ in range(4000)]
+    xs += [round(rnd.uniform(-100.0, 100.0), rnd.randint(0, 6)) for _ in range(2000)]
+    xs += [math.ldexp(rnd.randint(-(2**52), 2**52), rnd.randint(-80, 20)) for _ in range(2000)]
+    xs += [5, -3, 0]  # ints, as some callers pass them
+    return xs
+
+
+@pytest.mark.parametrize("decimals", range(13))
+def test_fmt_many_is_fmt(decimals: int) -> None:
+    xs = _awkward_numbers()
+    assert fmt_many(xs, decimals) == [fmt(x, decimals) for x in xs]
+
+
+@pytest.mark.parametrize("decimals", range(13))
+def test_quantize_is_the_float_of_fmt(decimals: int) -> None:
+    for x in _awkward_numbers():
+        q = quantize(x, decimals)
+        assert q == float(fmt(x, decimals)), x
+        assert math.copysign(1.0, q) == math.copysign(1.0, float(fmt(x, decimals))), x
+
+
+def test_fmt_many_empty_and_non_finite() -> None:
+    assert fmt_many([]) == []
+    for bad in (math.nan, -math.inf):
+        with pytest.raises(ValueError, match="non-finite"):
+            fmt_many([1.0, bad])
+        with pytest.raises(ValueError, match="non-finite"):
+            quantize(bad)
