@@ -16,11 +16,9 @@ from .geometry import (
     MarkCircle,
     MarkText,
     Part,
-    Segment,
     Vec,
     cross,
     polar,
-    rotation,
 )
 from .hub import hub_contours
 from .numfmt import fmt
@@ -47,11 +45,7 @@ def toothed_contour(spec: GearSpec, offset_mm: float = 0.0) -> Contour:
     ``offset_mm`` (half the kerf) moves it into the waste, see :func:`tooth_period`.
     """
     period = tooth_period(spec, offset_mm)
-    segs: list[Segment] = list(period.segments)
-    for k in range(1, spec.teeth):
-        turn = rotation(k * period.pitch_angle)
-        segs.extend(s.mapped(turn) for s in period.segments)
-    return Contour.closed(segs)
+    return Contour.patterned(period.segments, spec.teeth, period.pitch_angle)
 
 
 def label_height_mm(spec: GearSpec) -> float:

@@ -11,7 +11,7 @@ vertices once and readers see an exactly closed outline.
 from __future__ import annotations
 
 import math
-from collections.abc import Callable, Iterable, Iterator
+from collections.abc import Callable, Iterable, Iterator, Sequence
 from typing import NamedTuple, Union
 
 __all__ = [
@@ -280,6 +280,71 @@ class Contour(NamedTuple):
             if gap > tolerance:
                 raise ValueError(f"contour pieces {i} and {(i + 1) % n} are {gap:.3g} mm apart")
             out.append(seg.with_ends(seg.start, nxt))
+        return Contour(tuple(out), layer)
+
+    @staticmethod
+    def patterned(period: Sequence[Segment], count: int, pitch: float, layer: str = "CUT") -> Contour:
+        """``count`` copies of ``period``, copy k turned by k·``pitch`` about the origin, chained.
+
+        Bit for bit ``Contour.closed`` of ``period`` followed by ``s.mapped(rotation(k·pitch))``
+        for each copy k ≥ 1, made without the intermediate segments: each copy's points are
+        turned as :func:`rotation` turns them, and each segment ends where the next begins.
+        Turning keeps distances, so the joints are checked on the first copy only (within it,
+        and into the second).
+        """
+        segs = list(period)
+        if count <= 1 or not segs:
+            return Contour.closed(segs * count, layer)
+        # What closed() checks, on the first copy and its joint into the second.
+        size = max(max(abs(s.start.x), abs(s.start.y)) for s in segs)
+        tolerance = STITCH_TOLERANCE * max(size, 1.0)
+        for i, seg in enumerate(segs):
+            nxt = segs[i + 1].start if i + 1 < len(segs) else rotation(pitch)(segs[0].start)
+            gap = (seg.end - nxt).norm()
+            if gap > tolerance:
+                raise ValueError(f"contour pieces {i} and {i + 1} are {gap:.3g} mm apart")
+        new = tuple.__new__  # Vec(x, y) etc. without the NamedTuple constructor's Python frame
+        kinds = [type(s) for s in segs]
+        # Per segment, the points that turn with it: its start, and a cubic's inner control
+        # points or an arc's centre.  Its end is the next segment's start.
+        points: list[Vec] = []
+        for seg in segs:
+            if isinstance(seg, Cubic):
+                points += (seg.p0, seg.p1, seg.p2)
+            elif isinstance(seg, Arc):
+                points += (seg.start, seg.center)
+            else:
+                points.append(seg.start)
+        copies: list[list[Vec]] = [points]
+        for k in range(1, count):
+            c, s = math.cos(k * pitch), math.sin(k * pitch)
+            copies.append([new(Vec, (p.x * c - p.y * s, p.x * s + p.y * c)) for p in points])
+        out: list[Segment] = []
+        n = len(segs)
+        for k in range(count):
+            pts = copies[k]
+            after = copies[k + 1][0] if k + 1 < count else points[0]
+            j = 0
+            # Indices into pts of each segment's start, to find the next start.
+            for i in range(n):
+                kind = kinds[i]
+                if kind is Cubic:
+                    p0, p1, p2 = pts[j], pts[j + 1], pts[j + 2]
+                    j += 3
+                    end = pts[j] if i + 1 < n else after
+                    out.append(new(Cubic, (p0, p1, p2, end)))
+                elif kind is Arc:
+                    a = segs[i]
+                    assert isinstance(a, Arc)
+                    start, centre = pts[j], pts[j + 1]
+                    j += 2
+                    end = pts[j] if i + 1 < n else after
+                    out.append(new(Arc, (start, end, centre, a.radius, a.sweep)))
+                else:
+                    start = pts[j]
+                    j += 1
+                    end = pts[j] if i + 1 < n else after
+                    out.append(new(Line, (start, end)))
         return Contour(tuple(out), layer)
 
     def mapped(self, f: PointMap, flips: bool = False) -> Contour:

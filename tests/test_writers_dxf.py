@@ -165,3 +165,42 @@ def test_same_bytes_under_any_hash_seed(version: str, tmp_path: pytest.TempPathF
         )
         outs.add(r.stdout)
     assert len(outs) == 1
+
+
+def test_flattening_is_the_plain_recursive_halving() -> None:
+    """The fast float flattening gives bit for bit the points of the readable Vec recursion
+    (halve at t = 1/2 until the chord bound is within tolerance), on a gear's flanks and on
+    random cubics of every size."""
+    import random
+
+    from gearsvg.geometry import Cubic, Vec
+    from gearsvg.writers.dxf import MAX_DEPTH, _chord_bound, _split
+
+    def reference(c: Cubic, tol: float) -> list[Vec]:
+        out: list[Vec] = []
+
+        def walk(piece: Cubic, depth: int) -> None:
+            if depth >= MAX_DEPTH or _chord_bound(piece) <= tol:
+                out.append(piece.p0)
+                return
+            a, b = _split(piece)
+            walk(a, depth + 1)
+            walk(b, depth + 1)
+
+        walk(c, 0)
+        return out
+
+    rnd = random.Random(5)
+    spec = GearSpec(module_mm=3, teeth=17, pressure_angle_deg=25, root="generated")
+    cubics = [s for s in gear_drawing(spec).contours[0].segments if isinstance(s, Cubic)][:40]
+    for _ in range(200):
+        scale = 10.0 ** rnd.uniform(-2, 2)
+        cubics.append(Cubic(*(Vec(rnd.uniform(-1, 1) * scale, rnd.uniform(-1, 1) * scale) for _ in range(4))))
+    for c in cubics:
+        for tol in (1e-4, 1e-2):
+            got = flatten_cubic(c, tol)
+            assert got == reference(c, tol)
+            assert all(type(p) is Vec for p in got)
+    deep = Cubic(Vec(0.0, 0.0), Vec(300.0, 900.0), Vec(600.0, -900.0), Vec(900.0, 0.0))
+    assert flatten_cubic(deep, 1e-9) == reference(deep, 1e-9)  # stops at MAX_DEPTH
+    assert len(flatten_cubic(deep, 1e-9)) > 2 ** (MAX_DEPTH - 1)

@@ -68,34 +68,62 @@ def _chord_bound(c: Cubic) -> float:
 
 def flatten_cubic(c: Cubic, tolerance_mm: float) -> list[Vec]:
     """Points B(t_k) from the start up to, not including, the end; chords within tolerance."""
-    out: list[Vec] = []
+    return [Vec(x, y) for x, y in _flatten_xy(c, tolerance_mm)]
 
-    def walk(piece: Cubic, depth: int) -> None:
-        if depth >= MAX_DEPTH or _chord_bound(piece) <= tolerance_mm:
-            out.append(piece.p0)
+
+def _flatten_xy(c: Cubic, tolerance_mm: float) -> list[tuple[float, float]]:
+    """:func:`flatten_cubic` as (x, y) pairs: the same halving, the same floating-point
+    operations as :func:`_split` and :func:`_chord_bound`, on floats instead of Vecs."""
+    out: list[tuple[float, float]] = []
+    append = out.append
+    hypot = math.hypot
+
+    def walk(
+        x0: float, y0: float, x1: float, y1: float, x2: float, y2: float, x3: float, y3: float, depth: int
+    ) -> None:
+        if depth >= MAX_DEPTH:
+            append((x0, y0))
             return
-        a, b = _split(piece)
-        walk(a, depth + 1)
-        walk(b, depth + 1)
+        # _chord_bound: |P0 − 2·P1 + P2| and |P1 − 2·P2 + P3|, as Vec arithmetic evaluates them.
+        bound = 6.0 * max(
+            hypot(x0 - x1 * 2.0 + x2, y0 - y1 * 2.0 + y2), hypot(x1 - x2 * 2.0 + x3, y1 - y2 * 2.0 + y3)
+        )
+        if bound / 8.0 <= tolerance_mm:
+            append((x0, y0))
+            return
+        # _split: de Casteljau at t = 1/2.
+        x01, y01 = (x0 + x1) * 0.5, (y0 + y1) * 0.5
+        x12, y12 = (x1 + x2) * 0.5, (y1 + y2) * 0.5
+        x23, y23 = (x2 + x3) * 0.5, (y2 + y3) * 0.5
+        x012, y012 = (x01 + x12) * 0.5, (y01 + y12) * 0.5
+        x123, y123 = (x12 + x23) * 0.5, (y12 + y23) * 0.5
+        xm, ym = (x012 + x123) * 0.5, (y012 + y123) * 0.5
+        walk(x0, y0, x01, y01, x012, y012, xm, ym, depth + 1)
+        walk(xm, ym, x123, y123, x23, y23, x3, y3, depth + 1)
 
-    walk(c, 0)
+    (a, b), (cc, d), (e, f), (g, h) = c
+    walk(a, b, cc, d, e, f, g, h, 0)
     return out
 
 
 def polyline_vertices(contour: Contour, options: DxfOptions) -> list[tuple[float, float, float]]:
     """(x, y, bulge) of the closed polyline for one contour; each vertex starts a segment."""
     p = options.precision
+    tol = options.chord_tolerance_mm
     verts: list[tuple[float, float, float]] = []
+    append = verts.append
     for seg in contour.segments:
-        if isinstance(seg, Line):
-            verts.append((quantize(seg.start.x, p), quantize(seg.start.y, p), 0.0))
-        elif isinstance(seg, Arc):
-            bulge = quantize(math.tan(seg.sweep / 4.0), BULGE_DECIMALS)
-            verts.append((quantize(seg.start.x, p), quantize(seg.start.y, p), bulge))
-        else:
+        kind = type(seg)
+        if kind is Cubic:
             assert isinstance(seg, Cubic)
-            for q in flatten_cubic(seg, options.chord_tolerance_mm):
-                verts.append((quantize(q.x, p), quantize(q.y, p), 0.0))
+            for x, y in _flatten_xy(seg, tol):
+                append((quantize(x, p), quantize(y, p), 0.0))
+        elif kind is Line:
+            append((quantize(seg.start.x, p), quantize(seg.start.y, p), 0.0))
+        else:
+            assert isinstance(seg, Arc)
+            bulge = quantize(math.tan(seg.sweep / 4.0), BULGE_DECIMALS)
+            append((quantize(seg.start.x, p), quantize(seg.start.y, p), bulge))
     return verts
 
 
@@ -162,6 +190,22 @@ def _chain(msp: Any, contour: Contour, options: DxfOptions) -> None:
             msp.add_open_spline(points, degree=3, knots=knots, dxfattribs=attribs)
 
 
+def _add_lwpolyline(msp: Any, vertices: list[tuple[float, float, float]], layer: str) -> None:
+    """One closed LWPOLYLINE of (x, y, bulge) vertices.
+
+    ezdxf's own point setter appends the points one by one, and from ezdxf 1.4 each append
+    copies the whole vertex array: quadratic, minutes for a 1000-tooth gear.  So the points
+    go into its vertex array in one step, as the (x, y, start width, end width, bulge) rows
+    that the setter would have made; the file is the same.
+    """
+    line = msp.add_lwpolyline([], format="xyb", close=True, dxfattribs={"layer": layer})
+    points = getattr(line, "lwpoints", None)
+    if points is not None and hasattr(points, "set"):
+        points.set([(x, y, 0.0, 0.0, b) for x, y, b in vertices])
+    else:  # an ezdxf without a bulk setter: the slow, sure path
+        line.set_points(vertices, format="xyb")
+
+
 def _register_classes(doc: Any) -> None:
     """Register the CLASSES entries ezdxf will add on writing, in a fixed order.
 
@@ -226,12 +270,7 @@ def to_dxf(drawing: Drawing, options: DxfOptions | None = None) -> bytes:
                 dxfattribs={"layer": contour.layer},
             )
         else:
-            msp.add_lwpolyline(
-                polyline_vertices(contour, options),
-                format="xyb",
-                close=True,
-                dxfattribs={"layer": contour.layer},
-            )
+            _add_lwpolyline(msp, polyline_vertices(contour, options), contour.layer)
     if drawing.marks:
         # Blue (ACI 5), and a layer of its own that laser software can leave uncut.
         doc.layers.add("MARK", color=5)

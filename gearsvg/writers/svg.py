@@ -10,8 +10,8 @@ from __future__ import annotations
 import math
 from typing import Any, NamedTuple
 
-from ..geometry import Arc, Contour, Cubic, Drawing, Line, MarkCircle, MarkLine, MarkText, Vec
-from ..numfmt import DEFAULT_DECIMALS, fmt
+from ..geometry import Arc, Contour, Cubic, Drawing, Line, MarkCircle, MarkLine, MarkText
+from ..numfmt import DEFAULT_DECIMALS, fmt, fmt_many
 
 __all__ = ["SvgOptions", "marks_group", "path_data", "to_svg"]
 
@@ -59,26 +59,37 @@ def path_data(contour: Contour, precision: int = DEFAULT_DECIMALS) -> str:
 
     Arcs: A r r 0 large sweep x y, where a CCW arc (in y-up terms) has sweep flag 0 once y
     is flipped, and large is 1 when |sweep| > π.
+
+    Every number is written as :func:`~gearsvg.numfmt.fmt` writes it; the coordinates of the
+    whole contour are formatted in one run (:func:`~gearsvg.numfmt.fmt_many`) and dropped into
+    a template of the commands, which is what makes a 10000-tooth gear quick.
     """
-
-    def xy(p: Vec) -> str:
-        return f"{fmt(p.x, precision)} {fmt(-p.y, precision)}"
-
     first = contour.segments[0].start
-    parts = [f"M {xy(first)}"]
+    pieces = ["M %s %s"]
+    nums: list[float] = [first.x, -first.y]
+    radii: dict[float, str] = {}
     for seg in contour.segments:
-        if isinstance(seg, Line):
-            parts.append(f"L {xy(seg.end)}")
-        elif isinstance(seg, Cubic):
-            parts.append(f"C {xy(seg.p1)} {xy(seg.p2)} {xy(seg.p3)}")
+        kind = type(seg)
+        if kind is Cubic:
+            _, (x1, y1), (x2, y2), (x3, y3) = seg  # type: ignore[misc]
+            pieces.append("C %s %s %s %s %s %s")
+            nums += (x1, -y1, x2, -y2, x3, -y3)
+        elif kind is Line:
+            end = seg.end
+            pieces.append("L %s %s")
+            nums += (end.x, -end.y)
         else:
             assert isinstance(seg, Arc)
             large = 1 if abs(seg.sweep) > math.pi else 0
             sweep = 0 if seg.sweep > 0 else 1
-            r = fmt(seg.radius, precision)
-            parts.append(f"A {r} {r} 0 {large} {sweep} {xy(seg.end)}")
-    parts.append("Z")
-    return " ".join(parts)
+            r = radii.get(seg.radius)
+            if r is None:
+                r = radii[seg.radius] = fmt(seg.radius, precision)
+            end = seg.end
+            pieces.append(f"A {r} {r} 0 {large} {sweep} %s %s")
+            nums += (end.x, -end.y)
+    pieces.append("Z")
+    return " ".join(pieces) % tuple(fmt_many(nums, precision))
 
 
 def to_svg(drawing: Drawing, options: SvgOptions | None = None) -> bytes:
