@@ -8,16 +8,14 @@ The library is a straight path of plain functions::
     write_atomic("gear.svg", data)
 
 The geometry core (spec, involute, tooth, gear, accuracy) imports no I/O library; each
-writer imports its own library when it is called.
+writer imports its own library when it is called.  The names above are loaded on first
+use, so that ``import gearsvg`` (and the command line's start-up) costs next to nothing.
 """
 
 from __future__ import annotations
 
+import importlib
 from typing import TYPE_CHECKING, Any
-
-from .fileio import write_atomic
-from .gear import gear_drawing
-from .spec import GearSpec, GeometryError
 
 __version__ = "0.1.0"
 
@@ -31,8 +29,32 @@ __all__ = [
     "write_atomic",
 ]
 
+#: Where each lazily loaded name lives.
+_LAZY = {
+    "GearSpec": ".spec",
+    "GeometryError": ".errors",
+    "gear_drawing": ".gear",
+    "write_atomic": ".fileio",
+}
+
 if TYPE_CHECKING:
+    from .errors import GeometryError
+    from .fileio import write_atomic
+    from .gear import gear_drawing
     from .geometry import Drawing
+    from .spec import GearSpec
+
+
+def __getattr__(name: str) -> Any:
+    if name in _LAZY:
+        value = getattr(importlib.import_module(_LAZY[name], __name__), name)
+        globals()[name] = value
+        return value
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+
+
+def __dir__() -> list[str]:
+    return sorted(set(globals()) | set(__all__))
 
 
 def to_svg(drawing: Drawing, **options: Any) -> bytes:

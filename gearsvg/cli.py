@@ -1,26 +1,34 @@
 """The ``gearsvg`` command line: a thin click layer over the library.
 
-Each command parses its options, builds a spec, calls the library and writes the bytes
-atomically.  Errors are one line on standard error, with no traceback: exit status 2 for a
-usage error (a value out of range, options that contradict each other), 1 for geometry that
-cannot be built or an output that cannot be written.  Warnings go to standard error too.
+Each drawing command (gear, pair, planetary, rack) checks its options and returns a
+:class:`Job`: the resolved output and a plain function that builds the parts, writes them
+and returns the file's bytes.  The command then writes those bytes atomically.  Errors are
+one line on standard error, with no traceback: exit status 2 for a usage error (a value out of range, options that
+contradict each other), 1 for geometry that cannot be built or an output that cannot be
+written.  Warnings go to standard error too.
+
+Start-up matters (gearsvg runs from makefiles, dozens of times a build), so this module
+imports only click and the small tables it needs; the geometry, the writers, json and
+each writer's library are imported where they are used.
 """
 
 from __future__ import annotations
 
+import contextlib
 import functools
-import json
+import gc
 import math
 import sys
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
+from contextvars import ContextVar
 from typing import TYPE_CHECKING, Any, TypeVar, cast
 
 import click
 
 from . import __version__
+from .errors import GeometryError
 from .limits import LIMITS
 from .numfmt import fmt, fmt_mm, quantize
-from .spec import GearSpec, GeometryError
 
 #: Millimetres in an inch.
 MM_PER_INCH = 25.4
@@ -28,6 +36,7 @@ MM_PER_INCH = 25.4
 if TYPE_CHECKING:
     from .geometry import Part
     from .mesh import MeshReport, PairSpec
+    from .spec import GearSpec
 
 F = TypeVar("F", bound=Callable[..., Any])
 
@@ -605,8 +614,8 @@ class Output:
             page=page,
         )
 
-    def write(self, parts: list[Part]) -> None:
-        """Write the parts, laid out on the sheet when one was asked for."""
+    def encode(self, parts: list[Part]) -> bytes:
+        """The file's bytes: the parts, laid out on the sheet when one was asked for."""
         from .geometry import Drawing
 
         page = None
@@ -633,12 +642,64 @@ class Output:
                     curves=self.dxf_curves,
                 ),
             )
-        write_output(data, self.path)
+        return data
 
-    def write_animation(self, motion: Any) -> None:
+    def encode_animation(self, motion: Any) -> bytes:
+        """The bytes of an animated SVG preview of ``motion``."""
         from .writers.animate import to_animated_svg
 
-        write_output(to_animated_svg(motion, self.svg_options()), self.path)
+        data: bytes = to_animated_svg(motion, self.svg_options())
+        return data
+
+
+@contextlib.contextmanager
+def gc_paused() -> Iterator[None]:
+    """No cyclic garbage collection while a drawing is built and written.
+
+    A 10000-tooth gear is a million small tuples with no reference cycles; the collector
+    would walk them again and again as they pile up, which costs more than building them.
+    They are freed by reference counting when the job's bytes are made; the collector then
+    resumes for whatever cycles the writers' libraries left.
+    """
+    was = gc.isenabled()
+    gc.disable()
+    try:
+        yield
+    finally:
+        if was:
+            gc.enable()
+
+
+class Job:
+    """A drawing command's work, its options checked: where it goes, and how to make it.
+
+    The command's callback returns a Job after every usage check (exit status 2); ``make``
+    builds the geometry and returns the file's bytes, and fails (exit status 1) only where
+    the geometry or the output does.
+    """
+
+    def __init__(self, out: Output, make: Callable[[], bytes]) -> None:
+        self.out = out
+        self.make = make
+
+    def data(self) -> bytes:
+        """The file's bytes."""
+        with gc_paused():
+            return self.make()
+
+    def run(self) -> None:
+        """Make the bytes and write them: atomically to the file, or to standard output."""
+        write_output(self.data(), self.out.path)
+
+
+class DrawingCommand(click.Command):
+    """A command whose callback returns a :class:`Job`, which the command then runs."""
+
+    def invoke(self, ctx: click.Context) -> Any:
+        job = super().invoke(ctx)
+        assert isinstance(job, Job)
+        job.run()
+        return None
 
 
 OUTPUT_KEYS = (
@@ -679,6 +740,8 @@ def auto_shift(kw: dict[str, Any]) -> float:
 
 def build_spec(**kw: Any) -> GearSpec:
     """A GearSpec from CLI values; contradictions are usage errors, the rest geometry errors."""
+    from .spec import GearSpec
+
     if kw.get("shift") == "auto":
         kw["shift"] = auto_shift(kw)
     spec: GearSpec = library(lambda: GearSpec(**kw), usage=True)
@@ -744,9 +807,13 @@ def check_colour(colour: str, option: str) -> None:
     )
 
 
+#: What each warning starts with: the entry's name while ``batch`` runs it.
+WARNING_PREFIX: ContextVar[str] = ContextVar("WARNING_PREFIX", default="")
+
+
 def warn(lines: tuple[str, ...] | list[str], prefix: str = "") -> None:
     for w in lines:
-        click.echo(f"Warning: {prefix}{w}", err=True)
+        click.echo(f"Warning: {WARNING_PREFIX.get()}{prefix}{w}", err=True)
 
 
 @click.group(cls=GearsvgGroup, context_settings={"help_option_names": ["-h", "--help"]})
@@ -767,6 +834,7 @@ def cli() -> None:
 
 
 @cli.command(
+    cls=DrawingCommand,
     epilog="""\b
 Examples:
   gearsvg gear -m 3 -z 17 -a 25 -o gear.svg
@@ -775,7 +843,7 @@ Examples:
   gearsvg gear -m 1 -z 12 --format dxf > pinion.dxf
   gearsvg gear -m 2 -z 40 --bore 10 --keyway auto --holes 4 --hole-diameter 4 --hole-circle 40 -o h.dxf
   gearsvg gear -m 2 -z 60 --bore 8 --spokes 5 --hub 24 --rim 8 --marks -o spoked.svg
-"""
+""",
 )
 @gear_options
 @click.option(
@@ -789,13 +857,17 @@ Examples:
 @hub_options
 @drawing_options
 @output_options
-def gear(kerf_mm: float, marks: bool, **kw: Any) -> None:
+def gear(kerf_mm: float, marks: bool, **kw: Any) -> Job:
     """Draw one gear as SVG or DXF."""
     out = take_output(kw)
     spec = build_spec(**take_hub(kw))
-    from .gear import gear_part
 
-    out.write([library(lambda: gear_part(spec, kerf_mm, marks))])
+    def make() -> bytes:
+        from .gear import gear_part
+
+        return out.encode([library(lambda: gear_part(spec, kerf_mm, marks))])
+
+    return Job(out, make)
 
 
 # --------------------------------------------------------------------------- pair
@@ -959,8 +1031,8 @@ def report_mesh(pair: PairSpec, names: tuple[str, str] | None = None) -> MeshRep
 
 def build_rack_pair(
     kw: dict[str, Any], plate: bool, animate: bool, height: float | None, kerf_mm: float, marks: bool
-) -> list[Part]:
-    """The parts of ``pair --rack``, warning on standard error like ``pair``."""
+) -> Callable[[], list[Part]]:
+    """``pair --rack``, checked: a function that makes its parts, warning like ``pair``."""
     from .rack import make_rack_pair, rack_pair_parts, rack_report
 
     for flag, given in (
@@ -977,12 +1049,17 @@ def build_rack_pair(
     teeth, backlash, by = kw.pop("mate"), kw.pop("backlash_mm"), kw.pop("backlash_by")
     pinion = build_spec(**kw)
     pr = library(lambda: make_rack_pair(pinion, teeth, backlash, by, height), usage=True)
-    warn(library(lambda: rack_report(pr)).warnings)
-    parts: list[Part] = library(lambda: rack_pair_parts(pr, kerf_mm, marks))
+
+    def parts() -> list[Part]:
+        warn(library(lambda: rack_report(pr)).warnings)
+        made: list[Part] = library(lambda: rack_pair_parts(pr, kerf_mm, marks))
+        return made
+
     return parts
 
 
 @cli.command(
+    cls=DrawingCommand,
     epilog="""\b
 Examples:
   gearsvg pair -m 5 -z 24 --mate 52 -o pair.svg
@@ -991,7 +1068,7 @@ Examples:
   gearsvg pair -m 2 -z 10 --mate 30 --shift auto --center-distance 41 -o shifted.svg
   gearsvg pair -m 5 -z 6 --mate 8 --rack -o rack-pair.svg
   gearsvg pair -m 5 -z 24 --mate 52 --animate --rpm 20 -o preview.svg
-"""
+""",
 )
 @pair_options
 @click.option("--plate", is_flag=True, help="Also draw a mounting plate with the two axle holes.")
@@ -1016,7 +1093,7 @@ def pair(
     rack: bool,
     rack_height_mm: float | None,
     **kw: Any,
-) -> None:
+) -> Job:
     """Draw a pinion and its mate (a gear, a ring or a rack) in mesh, at the working centre distance.
 
     Warnings (contact ratio, undercut, pointed teeth, interference) go to standard error; the
@@ -1025,19 +1102,22 @@ def pair(
     out = take_output(kw)
     check_animate(out, animate)
     if rack:
-        out.write(build_rack_pair(kw, plate, animate, rack_height_mm, kerf_mm, marks))
-        return
+        rack_parts = build_rack_pair(kw, plate, animate, rack_height_mm, kerf_mm, marks)
+        return Job(out, lambda: out.encode(rack_parts()))
     if rack_height_mm is not None:
         raise click.UsageError("--rack-height applies to --rack")
     spec = build_pair(kw)
-    report_mesh(spec)
-    from .layout import PlateSpec, pair_motion, pair_parts
 
-    parts = library(lambda: pair_parts(spec, PlateSpec(axle_mm) if plate else None, kerf_mm, marks))
-    if animate:
-        out.write_animation(pair_motion(spec, rpm, marks))
-    else:
-        out.write(parts)
+    def make() -> bytes:
+        report_mesh(spec)
+        from .layout import PlateSpec, pair_motion, pair_parts
+
+        parts = library(lambda: pair_parts(spec, PlateSpec(axle_mm) if plate else None, kerf_mm, marks))
+        if animate:
+            return out.encode_animation(pair_motion(spec, rpm, marks))
+        return out.encode(parts)
+
+    return Job(out, make)
 
 
 # --------------------------------------------------------------------------- planetary
@@ -1052,12 +1132,13 @@ def check_animate(out: Output, animate: bool) -> None:
 
 
 @cli.command(
+    cls=DrawingCommand,
     epilog="""\b
 Examples:
   gearsvg planetary -m 2 --sun 12 --ring 36 --planets 3 -o planetary.svg
   gearsvg planetary -m 1 --sun 20 --ring 60 --planets 4 --animate -o preview.svg
   gearsvg planetary -m 1 --sun 20 --ring 60 --planets 4 --kerf 0.1 --sheet 200x150 -o cut.dxf
-"""
+""",
 )
 @common_options
 @click.option(
@@ -1084,7 +1165,7 @@ Examples:
 @motion_options
 @drawing_options
 @output_options
-def planetary(animate: bool, rpm: float, kerf_mm: float, marks: bool, **kw: Any) -> None:
+def planetary(animate: bool, rpm: float, kerf_mm: float, marks: bool, **kw: Any) -> Job:
     """Draw a sun, (ring − sun)/2-tooth planets and a ring in mesh, with the carrier's axle marks.
 
     Sets that cannot be assembled with equally spaced planets, or whose planets collide,
@@ -1092,33 +1173,39 @@ def planetary(animate: bool, rpm: float, kerf_mm: float, marks: bool, **kw: Any)
     """
     out = take_output(kw)
     check_animate(out, animate)
-    from .layout import make_planetary, planetary_motion, planetary_parts
-    from .mesh import make_pair
+    from .layout import make_planetary
 
     ps = library(lambda: make_planetary(**kw), usage=True)
-    jt = ps.sun.backlash_mm
-    sun_planet = library(lambda: make_pair(ps.sun, ps.planet.teeth, jt, "teeth"))
-    planet_ring = library(
-        lambda: make_pair(
-            GearSpec(
-                module_mm=ps.planet.module_mm,
-                teeth=ps.planet.teeth,
-                pressure_angle_deg=ps.planet.pressure_angle_deg,
-                fit=ps.planet.fit,
-            ),
-            ps.ring.teeth,
-            jt,
-            "teeth",
-            {"internal": True, "outer_diameter_mm": ps.ring.outer_diameter_mm},
+
+    def make() -> bytes:
+        from .layout import planetary_motion, planetary_parts
+        from .mesh import make_pair
+        from .spec import GearSpec
+
+        jt = ps.sun.backlash_mm
+        sun_planet = library(lambda: make_pair(ps.sun, ps.planet.teeth, jt, "teeth"))
+        planet_ring = library(
+            lambda: make_pair(
+                GearSpec(
+                    module_mm=ps.planet.module_mm,
+                    teeth=ps.planet.teeth,
+                    pressure_angle_deg=ps.planet.pressure_angle_deg,
+                    fit=ps.planet.fit,
+                ),
+                ps.ring.teeth,
+                jt,
+                "teeth",
+                {"internal": True, "outer_diameter_mm": ps.ring.outer_diameter_mm},
+            )
         )
-    )
-    report_mesh(sun_planet, ("sun", "planet"))
-    report_mesh(planet_ring, ("planet", "ring"))
-    parts = library(lambda: planetary_parts(ps, kerf_mm, marks))
-    if animate:
-        out.write_animation(planetary_motion(ps, rpm, marks))
-    else:
-        out.write(parts)
+        report_mesh(sun_planet, ("sun", "planet"))
+        report_mesh(planet_ring, ("planet", "ring"))
+        parts = library(lambda: planetary_parts(ps, kerf_mm, marks))
+        if animate:
+            return out.encode_animation(planetary_motion(ps, rpm, marks))
+        return out.encode(parts)
+
+    return Job(out, make)
 
 
 # --------------------------------------------------------------------------- info
@@ -1208,12 +1295,13 @@ def _json_value(v: float | int | str) -> float | int | str:
 
 
 @cli.command(
+    cls=DrawingCommand,
     epilog="""\b
 Examples:
   gearsvg rack -m 2 --teeth 20 -o rack.svg
   gearsvg rack -m 1 --length 150 --height 5 -o rack.dxf
   gearsvg rack --diametral-pitch 24 --teeth 30 --units in -o rack.svg
-"""
+""",
 )
 @common_options
 @click.option(
@@ -1250,7 +1338,7 @@ Examples:
 )
 @drawing_options
 @output_options
-def rack(rack_teeth: int | None, length_mm: float | None, kerf_mm: float, marks: bool, **kw: Any) -> None:
+def rack(rack_teeth: int | None, length_mm: float | None, kerf_mm: float, marks: bool, **kw: Any) -> Job:
     """Draw a straight rack with the ISO 53 profile, its ends cut at half a space."""
     out = take_output(kw)
     kw.pop("fit")
@@ -1268,7 +1356,7 @@ def rack(rack_teeth: int | None, length_mm: float | None, kerf_mm: float, marks:
     assert rack_teeth is not None
     teeth = rack_teeth
     spec = library(lambda: RackSpec(teeth=teeth, **kw), usage=True)
-    out.write([library(lambda: rack_part(spec, kerf_mm, marks))])
+    return Job(out, lambda: out.encode([library(lambda: rack_part(spec, kerf_mm, marks))]))
 
 
 @cli.command(
@@ -1307,6 +1395,8 @@ def info(as_json: bool, mate: int | None, backlash_by: str, units: str, **kw: An
 
     With --mate, the gear given by -z is the pinion, and --internal makes the mate a ring.
     """
+    import json
+
     if mate is None:
         if kw["backlash_mm"] is None:
             kw["backlash_mm"] = 0.0
@@ -1365,6 +1455,8 @@ def accuracy(as_json: bool, units: str, **gear_kw: Any) -> None:
     drawn profile length, in mm and divided by the pitch diameter, and its maximum.
     With --fit higuchi, the article's published JavaScript is measured beside it.
     """
+    import json
+
     spec = build_spec(**gear_kw)
     from .accuracy import accuracy_report
 
