@@ -2,8 +2,9 @@
 
 Each drawing command (gear, pair, planetary, rack) checks its options and returns a
 :class:`Job`: the resolved output and a plain function that builds the parts, writes them
-and returns the file's bytes.  The command then writes those bytes atomically.  Errors are
-one line on standard error, with no traceback: exit status 2 for a usage error (a value out of range, options that
+and returns the file's bytes.  The command then writes those bytes atomically; ``batch``
+(gearsvg.batch) checks every entry's job before it runs any.  Errors are one line on standard
+error, with no traceback: exit status 2 for a usage error (a value out of range, options that
 contradict each other), 1 for geometry that cannot be built or an output that cannot be
 written.  Warnings go to standard error too.
 
@@ -62,6 +63,9 @@ class GearsvgGroup(click.Group):
 
 class Bounded(click.ParamType):  # type: ignore[type-arg]
     """A finite number within ``LIMITS[key]``; whole numbers only when ``integer``."""
+
+    #: What a batch file may give for it (gearsvg.batch).
+    toml_types = (int, float)
 
     def __init__(self, key: str, integer: bool = False) -> None:
         self.key = key
@@ -126,6 +130,7 @@ class Shift(click.ParamType):  # type: ignore[type-arg]
     """A profile shift coefficient, or ``auto``."""
 
     name = "X|auto"
+    toml_types = (int, float, str)
 
     def convert(self, value: Any, param: click.Parameter | None, ctx: click.Context | None) -> Any:
         if isinstance(value, str) and value.strip().lower() == "auto":
@@ -280,6 +285,8 @@ def gear_options(f: F) -> F:
 
 class Pair2(click.ParamType):  # type: ignore[type-arg]
     """Two positive numbers written WxH (e.g. 600x400), or ``auto`` when ``auto`` is allowed."""
+
+    toml_types = (str,)
 
     def __init__(self, key: str, auto: bool = False) -> None:
         self.key = key
@@ -1206,6 +1213,53 @@ def planetary(animate: bool, rpm: float, kerf_mm: float, marks: bool, **kw: Any)
         return out.encode(parts)
 
     return Job(out, make)
+
+
+# --------------------------------------------------------------------------- batch
+
+#: The drawing commands that a batch file's entries name.
+BATCH_KINDS = ("gear", "pair", "planetary", "rack")
+
+
+@cli.command(
+    epilog="""\b
+Examples:
+  gearsvg batch parts.toml
+  gearsvg batch parts.toml --dry-run
+  gearsvg batch - < parts.toml
+\b
+parts.toml:
+  [[gear]]
+  name = "pinion"
+  output = "pinion.svg"
+  module = 2
+  teeth = 12
+\b
+  [[pair]]
+  output = "pair.dxf"
+  module = 2
+  teeth = 12
+  mate = 30
+  plate = true
+"""
+)
+@click.argument("file", type=click.Path(dir_okay=False, allow_dash=True), metavar="FILE.toml")
+@click.option(
+    "--dry-run", is_flag=True, help="Check every entry and list what would be written; write nothing."
+)
+def batch(file: str, dry_run: bool) -> int:
+    """Write many drawings, listed in a TOML file, from one process.
+
+    Each [[gear]], [[pair]], [[planetary]] or [[rack]] table is one drawing: an output file
+    and that command's long options without their dashes (pressure-angle = 25, plate = true).
+    Every entry is checked before anything is written (exit status 2 on any error); then each
+    is written atomically.  An entry whose geometry fails is reported by its name and reason,
+    the others are still written, and the exit status is 1.  --dry-run prints, for each entry,
+    its output, format and name, separated by tabs.
+    """
+    from .batch import run_batch
+
+    return run_batch(file, {kind: cli.commands[kind] for kind in BATCH_KINDS}, dry_run)
 
 
 # --------------------------------------------------------------------------- info

@@ -1,0 +1,374 @@
+"""``gearsvg batch FILE.toml``: many drawings from one process.
+
+The file lists entries as arrays of tables, one array per drawing command::
+
+    [[gear]]
+    name = "pinion"          # optional: names the entry in messages
+    output = "pinion.svg"    # required: the file to write, relative to the current directory
+    module = 2
+    teeth = 12
+    pressure-angle = 25
+
+    [[pair]]
+    output = "pair.dxf"
+    module = 2
+    teeth = 12
+    mate = 30
+    plate = true
+
+An entry's keys are its command's long option names without the dashes (``pressure-angle``,
+``hole-diameter``), so every option of ``gear``, ``pair``, ``planetary`` and ``rack`` works
+here, with the same ranges and messages: each value goes through the option's own click type.
+A flag is ``true`` or ``false``; a number is a TOML number; the rest (``auto``, ``3x1.4``,
+colours, choices) are strings.
+
+Everything is checked before anything is written: the file's size and entry count, unknown
+tables and keys, wrong types, values out of range, missing keys, outputs written twice (as the
+same file, after the paths are normalised), and each command's own checks of its options.
+Any of these is an error naming the entry and the key, and the exit status is 2.  Then each
+entry is drawn and written atomically; an entry whose geometry cannot be built is reported by
+its name and reason, the others are still written, and the exit status is 1.
+"""
+
+from __future__ import annotations
+
+import difflib
+import os
+import re
+import sys
+from collections.abc import Mapping
+from typing import Any, NamedTuple
+
+import click
+
+from .numfmt import fmt_mm
+
+#: The commands whose drawings a batch may hold, in the order they are named in messages.
+KINDS = ("gear", "pair", "planetary", "rack")
+
+#: At most this many entries in one file: ten thousand gears take about a minute.
+MAX_ENTRIES = 10_000
+
+#: At most this many bytes in one file (16 MiB): far beyond MAX_ENTRIES entries.
+MAX_BYTES = 16 * 1024 * 1024
+
+#: Keys of every entry that are no option.
+NAME_KEY = "name"
+OUTPUT_KEY = "output"
+
+
+class Entry(NamedTuple):
+    """One table of the file: its command, its label in messages, its place, and its keys."""
+
+    kind: str
+    label: str  # "gear 'pinion'", or its place when it has no name
+    place: str  # "gear[2]": the second [[gear]] table of the file
+    table: dict[str, Any]
+
+
+class Prepared(NamedTuple):
+    """An entry whose options passed every check: its job, or why its geometry failed."""
+
+    entry: Entry
+    job: Any  # gearsvg.cli.Job, or None when ``failure`` says why it cannot be made
+    failure: str | None
+
+
+class BatchError(Exception):
+    """Errors found while checking the file: each one line, all reported, exit status 2."""
+
+    def __init__(self, lines: list[str]) -> None:
+        super().__init__("\n".join(lines))
+        self.lines = lines
+
+
+def _load(source: str) -> dict[str, Any]:
+    """The parsed file ("-" is standard input), refusing sizes and counts beyond the limits
+    before it is parsed, so that an absurd file fails at once."""
+    if sys.version_info >= (3, 11):
+        import tomllib
+    else:  # pragma: no cover - Python 3.10
+        import tomli as tomllib
+
+    if source == "-":
+        raw = sys.stdin.buffer.read(MAX_BYTES + 1)
+    else:
+        try:
+            size = os.path.getsize(source)
+            if size > MAX_BYTES:
+                raise BatchError([_too_big()])
+            with open(source, "rb") as fh:
+                raw = fh.read(MAX_BYTES + 1)
+        except OSError as e:
+            raise BatchError([f"cannot read it: {e.strerror or e}"]) from None
+    if len(raw) > MAX_BYTES:
+        raise BatchError([_too_big()])
+    try:
+        text = raw.decode("utf-8")
+    except UnicodeDecodeError as e:
+        raise BatchError([f"is not UTF-8 text (byte {e.start})"]) from None
+    # Every entry opens with "[[" (a table header) or "{" (an inline table): an upper bound.
+    if len(re.findall(r"^\s*\[\[", text, flags=re.M)) + text.count("{") > MAX_ENTRIES:
+        raise BatchError([_too_many()])
+    try:
+        doc: dict[str, Any] = tomllib.loads(text)
+    except tomllib.TOMLDecodeError as e:
+        raise BatchError([f"is not valid TOML: {e}"]) from None
+    return doc
+
+
+def _too_big() -> str:
+    return f"is larger than the {MAX_BYTES // (1024 * 1024)} MiB a batch file may be"
+
+
+def _too_many() -> str:
+    return f"has more than the {MAX_ENTRIES} entries a batch may hold; split it into several files"
+
+
+def _entries(doc: dict[str, Any]) -> tuple[list[Entry], list[str]]:
+    """The entries in file order, kind by kind, each labelled by its name or its place; and
+    the errors of the file's shape (unknown tables, names)."""
+    errors: list[str] = []
+    out: list[Entry] = []
+    named: dict[str, str] = {}
+    for kind, tables in doc.items():
+        if kind not in KINDS:
+            hint = _hint(kind, KINDS)
+            errors.append(f"unknown table {kind!r}: the tables are {', '.join(KINDS)}{hint}")
+            continue
+        if not isinstance(tables, list):
+            errors.append(f"{kind!r} must be an array of tables: write each entry as [[{kind}]]")
+            continue
+        for i, table in enumerate(tables, start=1):
+            place = f"{kind}[{i}]"
+            if not isinstance(table, dict):
+                errors.append(f"{place} is {_toml_kind(table)}, not a table")
+                continue
+            name = table.get(NAME_KEY)
+            label = place
+            if name is not None and (not isinstance(name, str) or not name.strip()):
+                errors.append(f"{place}: key 'name' must be a non-empty string, not {_shown(name)}")
+            elif name is not None:
+                if name in named:
+                    errors.append(f"{place}: the name {name!r} is already that of {named[name]}")
+                else:
+                    named[name] = place
+                    label = f"{kind} {name!r}"
+            out.append(Entry(kind, label, place, table))
+    if len(out) > MAX_ENTRIES:
+        errors.append(_too_many())
+    return out, errors
+
+
+def option_keys(command: click.Command) -> dict[str, click.Parameter]:
+    """An entry's keys for ``command``: each option's long name without its dashes."""
+    keys: dict[str, click.Parameter] = {}
+    for param in command.params:
+        if not isinstance(param, click.Option) or param.hidden:
+            continue
+        longs = [o for o in param.opts if o.startswith("--")]
+        key = longs[0][2:] if longs else (param.name or "")
+        if key:
+            keys[key] = param
+    return keys
+
+
+def _toml_kind(value: Any) -> str:
+    if isinstance(value, bool):
+        return "a boolean"
+    if isinstance(value, (int, float)):
+        return "a number"
+    if isinstance(value, str):
+        return "a string"
+    if isinstance(value, list):
+        return "an array"
+    if isinstance(value, dict):
+        return "a table"
+    return "a date or time"
+
+
+def _shown(value: Any) -> str:
+    """What a wrong value is, for a message: "a string '12'", "a boolean true"."""
+    if isinstance(value, str):
+        text = repr(value)
+    elif isinstance(value, bool):
+        text = "true" if value else "false"
+    elif isinstance(value, int):
+        text = str(value)
+    elif isinstance(value, float):
+        text = fmt_mm(value)
+    else:
+        text = ""
+    return f"{_toml_kind(value)} {text}".rstrip()
+
+
+def _expected(param: click.Parameter) -> tuple[tuple[type, ...], str]:
+    """The TOML types a value of ``param`` may have, and how to say so."""
+    if isinstance(param, click.Option) and param.is_flag:
+        return (bool,), "true or false"
+    declared = getattr(param.type, "toml_types", None)
+    if declared is not None:
+        types = tuple(declared)
+    elif isinstance(param.type, (click.types.IntParamType, click.types.FloatParamType)):
+        types = (int, float)
+    elif isinstance(param.type, (click.Choice, click.types.StringParamType, click.Path)):
+        types = (str,)
+    else:
+        types = (str, int, float)
+    words = {(bool,): "true or false", (str,): "a string", (int, float): "a number"}
+    return types, words.get(types, "a number or a string")
+
+
+def _convert(param: click.Parameter, value: Any, ctx: click.Context) -> Any:
+    """``value`` as the option's own type makes it; UsageError with the option's message."""
+    types, words = _expected(param)
+
+    def check(v: Any) -> None:
+        if not isinstance(v, types) or (isinstance(v, bool) and bool not in types):
+            raise click.UsageError(f"expected {words}, not {_shown(v)}")
+
+    many = getattr(param, "multiple", False) or param.nargs != 1
+    if many:
+        if not isinstance(value, list):
+            raise click.UsageError(f"expected an array, not {_shown(value)}")
+        for v in value:
+            check(v)
+    else:
+        check(value)
+    try:
+        return param.type_cast_value(ctx, value)
+    except click.BadParameter as e:
+        raise click.UsageError(e.message) from None
+
+
+def _hint(key: str, choices: Any) -> str:
+    close = difflib.get_close_matches(key.replace("_", "-"), list(choices), n=1)
+    return f" (did you mean {close[0]!r}?)" if close else ""
+
+
+def _key_of(err: click.UsageError, keys: Mapping[str, click.Parameter]) -> str:
+    """``key 'stroke': `` for an error about one option, as the batch names it."""
+    if isinstance(err, click.BadParameter):
+        if err.param is not None:
+            for key, param in keys.items():
+                if param is err.param:
+                    return f"key {key!r}: "
+        hint = (err.param_hint or "") if isinstance(err.param_hint, str) else ""
+        name = hint.strip("'\"").lstrip("-")
+        if name in keys:
+            return f"key {name!r}: "
+    return ""
+
+
+def _message(err: click.UsageError, keys: Mapping[str, click.Parameter]) -> str:
+    text = err.message if isinstance(err, click.BadParameter) else err.format_message()
+    return _key_of(err, keys) + text
+
+
+def _prepare(
+    entry: Entry, command: click.Command, outputs: dict[str, str]
+) -> tuple[list[str], Prepared | None]:
+    """Check one entry, and make its job: (errors, prepared entry)."""
+    errors: list[str] = []
+    keys = option_keys(command)
+    ctx = command.make_context(entry.kind, [], resilient_parsing=True)
+    params = dict(ctx.params)
+    for key, value in entry.table.items():
+        if key == NAME_KEY:
+            continue
+        param = keys.get(key)
+        if param is None:
+            errors.append(f"{entry.label}: unknown key {key!r}{_hint(key, [*keys, NAME_KEY])}")
+            continue
+        try:
+            params[param.name or key] = _convert(param, value, ctx)
+        except click.UsageError as e:
+            errors.append(f"{entry.label}: key {key!r}: {e.message}")
+    for key, param in keys.items():
+        if key not in entry.table and (param.required or key == OUTPUT_KEY):
+            errors.append(f"{entry.label}: missing key {key!r}")
+    output = params.get(keys[OUTPUT_KEY].name or OUTPUT_KEY)
+    if isinstance(output, str):
+        if output in ("", "-"):
+            errors.append(
+                f"{entry.label}: key 'output': a batch writes files; give a file name, not {output!r}"
+            )
+        else:
+            same = os.path.normcase(os.path.realpath(output))
+            if same in outputs:
+                errors.append(
+                    f"{entry.label}: key 'output': {output!r} is the file that {outputs[same]} writes too"
+                )
+            else:
+                outputs[same] = entry.label
+    if errors:
+        return errors, None
+    assert command.callback is not None
+    try:
+        job = ctx.invoke(command.callback, **params)
+    except click.UsageError as e:
+        return [f"{entry.label}: {_message(e, keys)}"], None
+    except click.ClickException as e:
+        return [], Prepared(entry, None, e.format_message())
+    except ValueError as e:
+        return [], Prepared(entry, None, str(e))
+    return [], Prepared(entry, job, None)
+
+
+def run_batch(source: str, commands: Mapping[str, click.Command], dry_run: bool = False) -> int:
+    """Check every entry of the file, then write each; the exit status (0, 1 or 2)."""
+    from .cli import WARNING_PREFIX, Job, write_output
+
+    where = "standard input" if source == "-" else source
+
+    def error(line: str) -> None:
+        click.echo(f"Error: {where}: {line}", err=True)
+
+    try:
+        entries, errors = _entries(_load(source))
+        prepared: list[Prepared] = []
+        outputs: dict[str, str] = {}
+        for entry in entries:
+            errs, prep = _prepare(entry, commands[entry.kind], outputs)
+            errors += errs
+            if prep is not None:
+                prepared.append(prep)
+        if errors:
+            raise BatchError(errors)
+    except BatchError as e:
+        for line in e.lines:
+            error(line)
+        return 2
+    failed = 0
+    for prep in prepared:
+        job = prep.job
+        if prep.failure is not None or job is None:
+            error(f"{prep.entry.label}: {prep.failure}")
+            failed += 1
+            continue
+        assert isinstance(job, Job)
+        if dry_run:
+            click.echo(f"{job.out.path}\t{job.out.kind}\t{prep.entry.label}")
+            continue
+        token = WARNING_PREFIX.set(f"{prep.entry.label}: ")
+        try:
+            write_output(job.data(), job.out.path)
+        except click.ClickException as e:
+            error(f"{prep.entry.label}: {e.format_message()}")
+            failed += 1
+        except ValueError as e:
+            error(f"{prep.entry.label}: {e}")
+            failed += 1
+        finally:
+            WARNING_PREFIX.reset(token)
+    if failed:
+        rest = (
+            ""
+            if failed == len(entries)
+            else "; the rest would be written"
+            if dry_run
+            else "; the rest were written"
+        )
+        error(f"{failed} of {len(entries)} entries failed{rest}")
+        return 1
+    return 0

@@ -1,0 +1,459 @@
+"""``gearsvg batch``: many drawings from one TOML file, checked before anything is written."""
+
+from __future__ import annotations
+
+import os
+import subprocess
+import sys
+import textwrap
+from pathlib import Path
+
+import pytest
+from click.testing import CliRunner
+
+from gearsvg.batch import MAX_BYTES, MAX_ENTRIES, option_keys
+from gearsvg.cli import BATCH_KINDS, cli
+
+ROOT = Path(__file__).resolve().parent.parent
+
+
+def run(*args: str, cwd: Path, stdin: str | None = None) -> tuple[int, str, str]:
+    """The command line in-process, in ``cwd`` (outputs are relative to it)."""
+    old = os.getcwd()
+    os.chdir(cwd)
+    try:
+        r = CliRunner().invoke(cli, list(args), input=stdin)
+    finally:
+        os.chdir(old)
+    return r.exit_code, r.stdout, r.stderr
+
+
+def cli_bytes(*args: str) -> bytes:
+    r = CliRunner().invoke(cli, [*args, "-o", "-"])
+    assert r.exit_code == 0, r.stderr
+    return r.stdout_bytes
+
+
+def write_toml(folder: Path, text: str, name: str = "parts.toml") -> Path:
+    path = folder / name
+    path.write_text(textwrap.dedent(text), encoding="utf-8")
+    return path
+
+
+def listing(folder: Path) -> dict[str, bytes]:
+    return {p.name: p.read_bytes() for p in sorted(folder.iterdir())}
+
+
+# ------------------------------------------------------------------------- the same bytes
+
+SAME = [
+    pytest.param(
+        'kind = "gear"\nmodule = 3\nteeth = 17\npressure-angle = 25',
+        ["gear", "-m", "3", "-z", "17", "-a", "25"],
+        "svg",
+        id="gear-svg",
+    ),
+    pytest.param(
+        'module = 2\nteeth = 40\nbore = 10\nkeyway = "auto"\nholes = 4\nhole-diameter = 4\n'
+        "hole-circle = 40\nmarks = true",
+        [
+            *("gear", "-m", "2", "-z", "40", "--bore", "10", "--keyway", "auto", "--holes", "4"),
+            *("--hole-diameter", "4", "--hole-circle", "40", "--marks"),
+        ],
+        "dxf",
+        id="gear-hub-dxf",
+    ),
+    pytest.param(
+        'diametral-pitch = 24\nteeth = 30\nshift = "auto"\ndxf-version = "R12"',
+        ["gear", "--diametral-pitch", "24", "-z", "30", "--shift", "auto", "--dxf-version", "R12"],
+        "dxf",
+        id="gear-inch-r12",
+    ),
+    pytest.param(
+        "module = 5\nteeth = 24\nmate = 52\nbacklash = 0.2\nplate = true",
+        ["pair", "-m", "5", "-z", "24", "--mate", "52", "--backlash", "0.2", "--plate"],
+        "svg",
+        id="pair-plate",
+    ),
+    pytest.param(
+        'module = 2\nteeth = 18\nmate = 40\nplate = true\nkerf = 0.15\nsheet = "300x200"',
+        ["pair", "-m", "2", "-z", "18", "--mate", "40", "--plate", "--kerf", "0.15", "--sheet", "300x200"],
+        "dxf",
+        id="pair-sheet",
+    ),
+    pytest.param(
+        "module = 5\nteeth = 24\nmate = 52\nanimate = true\nrpm = 6",
+        ["pair", "-m", "5", "-z", "24", "--mate", "52", "--animate", "--rpm", "6"],
+        "svg",
+        id="pair-animate",
+    ),
+    pytest.param(
+        "module = 2\nsun = 18\nring = 54\nplanets = 3",
+        ["planetary", "-m", "2", "--sun", "18", "--ring", "54", "--planets", "3"],
+        "dxf",
+        id="planetary",
+    ),
+    pytest.param(
+        "module = 2\nteeth = 12\nmarks = true\nprecision = 3",
+        ["rack", "-m", "2", "--teeth", "12", "--marks", "--precision", "3"],
+        "svg",
+        id="rack",
+    ),
+]
+
+
+@pytest.mark.parametrize(("keys", "args", "fmt"), SAME)
+def test_an_entry_writes_what_its_command_writes(
+    tmp_path: Path, keys: str, args: list[str], fmt: str
+) -> None:
+    kind = args[0]
+    keys = keys.replace('kind = "gear"\n', "")
+    write_toml(tmp_path, f'[[{kind}]]\noutput = "out.{fmt}"\n{keys}\n')
+    code, out, err = run("batch", "parts.toml", cwd=tmp_path)
+    assert code == 0, err
+    assert out == ""
+    assert (tmp_path / f"out.{fmt}").read_bytes() == cli_bytes(*args, "--format", fmt)
+
+
+def test_one_file_many_entries_in_a_real_process(tmp_path: Path) -> None:
+    write_toml(
+        tmp_path,
+        """\
+        [[gear]]
+        name = "pinion"
+        output = "pinion.svg"
+        module = 2
+        teeth = 20
+
+        [[gear]]
+        name = "pinion as dxf"
+        output = "pinion.dxf"
+        module = 2
+        teeth = 20
+
+        [[rack]]
+        output = "parts/rack.svg"
+        module = 2
+        teeth = 10
+        """,
+    )
+    (tmp_path / "parts").mkdir()
+    env = dict(os.environ, PYTHONPATH=str(ROOT))
+    r = subprocess.run(
+        [sys.executable, "-m", "gearsvg", "batch", "parts.toml"],
+        cwd=tmp_path,
+        env=env,
+        capture_output=True,
+        timeout=120,
+    )
+    assert r.returncode == 0, r.stderr
+    assert r.stdout == b"" and r.stderr == b""
+    assert (tmp_path / "pinion.svg").read_bytes() == cli_bytes("gear", "-m", "2", "-z", "20")
+    assert (tmp_path / "pinion.dxf").read_bytes() == cli_bytes(
+        "gear", "-m", "2", "-z", "20", "--format", "dxf"
+    )
+    assert (tmp_path / "parts" / "rack.svg").read_bytes() == cli_bytes("rack", "-m", "2", "--teeth", "10")
+
+
+def test_standard_input(tmp_path: Path) -> None:
+    code, _, err = run(
+        "batch", "-", cwd=tmp_path, stdin='[[gear]]\noutput = "g.svg"\nmodule = 1\nteeth = 12\n'
+    )
+    assert code == 0, err
+    assert (tmp_path / "g.svg").read_bytes() == cli_bytes("gear", "-m", "1", "-z", "12")
+
+
+def test_every_option_of_every_command_is_a_key() -> None:
+    """The keys come from the commands themselves, so a new option is a new key."""
+    for kind in BATCH_KINDS:
+        command = cli.commands[kind]
+        longs = {o[2:] for p in command.params for o in p.opts if o.startswith("--")}
+        assert set(option_keys(command)) == longs
+    assert {"pressure-angle", "dxf-curves", "hole-diameter", "output"} <= set(
+        option_keys(cli.commands["gear"])
+    )
+    assert {"mate", "plate", "animate", "center-distance"} <= set(option_keys(cli.commands["pair"]))
+
+
+# ------------------------------------------------------------------------- refused, nothing written
+
+#: A valid entry in every file: it is not written either when another entry is invalid.
+GOOD = '[[planetary]]\nname = "good"\noutput = "good.svg"\nmodule = 1\nsun = 12\nring = 36\nplanets = 3\n'
+
+INVALID = [
+    pytest.param(
+        '[[gear]]\noutput = "a.svg"\nmodule = 2\nteeth = 12\npressure_angle = 25\n',
+        ["gear[1]: unknown key 'pressure_angle' (did you mean 'pressure-angle'?)"],
+        id="unknown-key",
+    ),
+    pytest.param(
+        '[[gear]]\nname = "p"\noutput = "a.svg"\nmodule = 2\nteeth = "12"\n',
+        ["gear 'p': key 'teeth': expected a number, not a string '12'"],
+        id="string-for-number",
+    ),
+    pytest.param(
+        '[[gear]]\noutput = "a.svg"\nmodule = true\nteeth = 12\n',
+        ["gear[1]: key 'module': expected a number, not a boolean true"],
+        id="boolean-for-number",
+    ),
+    pytest.param(
+        '[[gear]]\noutput = "a.svg"\nmodule = 2\nteeth = 12\ninternal = "yes"\n',
+        ["gear[1]: key 'internal': expected true or false, not a string 'yes'"],
+        id="string-for-flag",
+    ),
+    pytest.param(
+        '[[gear]]\noutput = "a.svg"\nmodule = 2\nteeth = 12\nroot = 3\n',
+        ["gear[1]: key 'root': expected a string, not a number 3"],
+        id="number-for-choice",
+    ),
+    pytest.param(
+        '[[gear]]\noutput = "a.svg"\nmodule = 0\nteeth = 12\n',
+        ["gear[1]: key 'module': 0 is out of range (allowed: 0.01 to 1000 mm)"],
+        id="out-of-range-as-the-cli-says",
+    ),
+    pytest.param(
+        '[[gear]]\noutput = "a.svg"\nmodule = 2\nteeth = 12.5\n',
+        ["gear[1]: key 'teeth': 12.5 is not a whole number (allowed: 3 to 20000)"],
+        id="not-whole",
+    ),
+    pytest.param(
+        '[[gear]]\noutput = "a.svg"\nmodule = 2\nteeth = 12\nfit = "spline"\n',
+        ["gear[1]: key 'fit': 'spline' is not one of 'minimax', 'higuchi'."],
+        id="bad-choice",
+    ),
+    pytest.param(
+        "[[gear]]\nmodule = 2\nteeth = 12\n",
+        ["gear[1]: missing key 'output'"],
+        id="missing-output",
+    ),
+    pytest.param(
+        '[[pair]]\nname = "p"\noutput = "a.svg"\nmodule = 2\nteeth = 12\n',
+        ["pair 'p': missing key 'mate'"],
+        id="missing-required",
+    ),
+    pytest.param(
+        '[[gear]]\noutput = "a.svg"\nmodule = 2\nteeth = 12\n'
+        '[[rack]]\noutput = "a.svg"\nmodule = 2\nteeth = 3\n',
+        ["rack[1]: key 'output': 'a.svg' is the file that gear[1] writes too"],
+        id="duplicate-output",
+    ),
+    pytest.param(
+        '[[gear]]\nname = "one"\noutput = "sub/../a.svg"\nmodule = 2\nteeth = 12\n'
+        '[[gear]]\noutput = "./a.svg"\nmodule = 2\nteeth = 13\n',
+        ["gear[2]: key 'output': './a.svg' is the file that gear 'one' writes too"],
+        id="duplicate-after-normalising",
+    ),
+    pytest.param(
+        '[[gear]]\noutput = "-"\nmodule = 2\nteeth = 12\n',
+        ["gear[1]: key 'output': a batch writes files; give a file name, not '-'"],
+        id="standard-output",
+    ),
+    pytest.param(
+        '[[gears]]\noutput = "a.svg"\n',
+        ["unknown table 'gears': the tables are gear, pair, planetary, rack (did you mean 'gear'?)"],
+        id="unknown-kind",
+    ),
+    pytest.param(
+        '[gear]\noutput = "a.svg"\nmodule = 2\nteeth = 12\n',
+        ["'gear' must be an array of tables: write each entry as [[gear]]"],
+        id="table-not-array",
+    ),
+    pytest.param(
+        '[[gear]]\nname = "x"\noutput = "a.svg"\nmodule = 2\nteeth = 12\n'
+        '[[gear]]\nname = "x"\noutput = "b.svg"\nmodule = 2\nteeth = 12\n',
+        ["gear[2]: the name 'x' is already that of gear[1]"],
+        id="duplicate-name",
+    ),
+    pytest.param(
+        '[[gear]]\nname = 7\noutput = "a.svg"\nmodule = 2\nteeth = 12\n',
+        ["gear[1]: key 'name' must be a non-empty string, not a number 7"],
+        id="name-not-string",
+    ),
+    pytest.param(
+        '[[gear]]\noutput = "a.svg"\nmodule = 2\ndiametral-pitch = 10\nteeth = 12\n',
+        [
+            "gear[1]: give the size once: one of --module, --diametral-pitch and --circular-pitch "
+            "(not --module and --diametral-pitch)"
+        ],
+        id="contradiction-the-command-finds",
+    ),
+    pytest.param(
+        '[[gear]]\noutput = "a.svg"\nmodule = 2\nteeth = 12\nstroke = "blak"\n',
+        ["gear[1]: key 'stroke': 'blak' is not a colour (allowed: #rgb, #rrggbb or an SVG colour name)"],
+        id="bad-colour",
+    ),
+    pytest.param(
+        '[[gear]]\noutput = "a.svg"\nmodule = 2\nteeth = 12\nmargin = 3\n',
+        ["gear[1]: --margin is the margin on a --sheet: give --sheet too"],
+        id="margin-without-sheet",
+    ),
+    pytest.param(
+        '[[gear]\noutput = "a.svg"\n',
+        ["is not valid TOML: Expected ']]' at the end of an array declaration (at line 1, column 7)"],
+        id="not-toml",
+    ),
+    pytest.param(
+        '[[gear]]\noutput = "a.svg"\nmodule = 0\nteeth = 2\n[[rack]]\nmodule = 1\n',
+        [
+            "gear[1]: key 'module': 0 is out of range (allowed: 0.01 to 1000 mm)",
+            "gear[1]: key 'teeth': 2 is out of range (allowed: 3 to 20000)",
+            "rack[1]: missing key 'output'",
+        ],
+        id="every-error-at-once",
+    ),
+]
+
+
+@pytest.mark.parametrize(("text", "errors"), INVALID)
+def test_invalid_files_write_nothing(tmp_path: Path, text: str, errors: list[str]) -> None:
+    write_toml(tmp_path, text + GOOD)
+    (tmp_path / "good.svg").write_bytes(b"old contents")
+    (tmp_path / "a.svg").write_bytes(b"old contents")
+    before = listing(tmp_path)
+    code, out, err = run("batch", "parts.toml", cwd=tmp_path)
+    assert code == 2
+    assert out == ""
+    assert err.splitlines() == [f"Error: parts.toml: {e}" for e in errors]
+    assert "Traceback" not in err
+    assert listing(tmp_path) == before  # nothing written, not even the good entry
+
+
+TOO_MANY = f"has more than the {MAX_ENTRIES} entries a batch may hold; split it into several files"
+
+
+def test_too_many_entries_fail_at_once(tmp_path: Path) -> None:
+    """10⁶ inline entries (3 MB): refused before parsing, in a real process, exit 2."""
+    path = tmp_path / "huge.toml"
+    path.write_text("gear = [" + "{}," * 1_000_000 + "]\n", encoding="utf-8")
+    env = dict(os.environ, PYTHONPATH=str(ROOT))
+    r = subprocess.run(
+        [sys.executable, "-m", "gearsvg", "batch", str(path)], env=env, capture_output=True, timeout=60
+    )
+    assert r.returncode == 2
+    assert r.stdout == b""
+    assert r.stderr.decode().splitlines() == [f"Error: {path}: {TOO_MANY}"]
+
+
+def test_too_many_table_headers(tmp_path: Path) -> None:
+    entries = "".join(
+        f'[[gear]]\noutput = "g{i}.svg"\nmodule = 1\nteeth = 12\n' for i in range(MAX_ENTRIES + 1)
+    )
+    write_toml(tmp_path, entries)
+    code, _, err = run("batch", "parts.toml", cwd=tmp_path)
+    assert code == 2
+    assert err.splitlines() == [f"Error: parts.toml: {TOO_MANY}"]
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["parts.toml"]
+
+
+def test_too_big_a_file(tmp_path: Path) -> None:
+    path = tmp_path / "big.toml"
+    with open(path, "wb") as fh:
+        fh.write(b"# padding\n" * (MAX_BYTES // 10 + 1))
+    code, _, err = run("batch", "big.toml", cwd=tmp_path)
+    assert code == 2
+    assert err.splitlines() == ["Error: big.toml: is larger than the 16 MiB a batch file may be"]
+
+
+def test_missing_file(tmp_path: Path) -> None:
+    code, _, err = run("batch", "nowhere.toml", cwd=tmp_path)
+    assert code == 2
+    assert len(err.splitlines()) == 1
+    assert err.startswith("Error: nowhere.toml: cannot read it: No such file or directory")
+
+
+# ------------------------------------------------------------------------- failing entries
+
+
+def test_an_entry_that_fails_is_named_and_the_others_are_written(tmp_path: Path) -> None:
+    write_toml(
+        tmp_path,
+        """\
+        [[gear]]
+        name = "first"
+        output = "first.svg"
+        module = 3
+        teeth = 17
+
+        [[gear]]
+        name = "big bore"
+        output = "bore.svg"
+        module = 3
+        teeth = 17
+        bore = 50
+
+        [[gear]]
+        output = "nowhere/g.svg"
+        module = 3
+        teeth = 17
+
+        [[pair]]
+        name = "last"
+        output = "last.dxf"
+        module = 2
+        teeth = 20
+        mate = 40
+        """,
+    )
+    (tmp_path / "bore.svg").write_bytes(b"old contents")
+    code, out, err = run("batch", "parts.toml", cwd=tmp_path)
+    assert code == 1
+    assert out == ""
+    assert err.splitlines() == [
+        "Error: parts.toml: gear 'big bore': bore 50 mm must be smaller than the root diameter 43.5 mm",
+        "Error: parts.toml: gear[3]: cannot write 'nowhere/g.svg': No such file or directory",
+        "Error: parts.toml: 2 of 4 entries failed; the rest were written",
+    ]
+    assert (tmp_path / "first.svg").read_bytes() == cli_bytes("gear", "-m", "3", "-z", "17")
+    assert (tmp_path / "last.dxf").read_bytes() == cli_bytes(
+        "pair", "-m", "2", "-z", "20", "--mate", "40", "--format", "dxf"
+    )
+    assert (tmp_path / "bore.svg").read_bytes() == b"old contents"
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["bore.svg", "first.svg", "last.dxf", "parts.toml"]
+
+
+def test_warnings_name_their_entry(tmp_path: Path) -> None:
+    write_toml(tmp_path, '[[pair]]\nname = "small"\noutput = "p.svg"\nmodule = 2\nteeth = 12\nmate = 30\n')
+    code, _, err = run("batch", "parts.toml", cwd=tmp_path)
+    assert code == 0
+    assert err.startswith("Warning: pair 'small': undercut: the pinion (12 teeth")
+
+
+# ------------------------------------------------------------------------- dry run
+
+
+def test_dry_run_lists_and_writes_nothing(tmp_path: Path) -> None:
+    write_toml(
+        tmp_path,
+        GOOD + '[[rack]]\noutput = "r.dxf"\nmodule = 1\nteeth = 5\n'
+        '[[gear]]\noutput = "odd.txt"\nformat = "dxf"\nmodule = 1\nteeth = 9\n',
+    )
+    code, out, err = run("batch", "parts.toml", "--dry-run", cwd=tmp_path)
+    assert (code, err) == (0, "")
+    assert out.splitlines() == [
+        "good.svg\tsvg\tplanetary 'good'",
+        "r.dxf\tdxf\track[1]",
+        "odd.txt\tdxf\tgear[1]",
+    ]
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["parts.toml"]
+
+
+def test_dry_run_reports_what_would_fail(tmp_path: Path) -> None:
+    write_toml(tmp_path, GOOD + '[[gear]]\noutput = "b.svg"\nmodule = 3\nteeth = 17\nbore = 50\n')
+    code, out, err = run("batch", "parts.toml", "--dry-run", cwd=tmp_path)
+    assert code == 1
+    assert out == "good.svg\tsvg\tplanetary 'good'\n"
+    assert err.splitlines() == [
+        "Error: parts.toml: gear[1]: bore 50 mm must be smaller than the root diameter 43.5 mm",
+        "Error: parts.toml: 1 of 2 entries failed; the rest would be written",
+    ]
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["parts.toml"]
+
+
+def test_the_sample_batch_file_writes_the_goldens(tmp_path: Path) -> None:
+    """samples/batch.toml, which the README runs, writes those goldens byte for byte."""
+    code, out, err = run("batch", str(ROOT / "samples" / "batch.toml"), cwd=tmp_path)
+    assert (code, out, err) == (0, "", "")
+    written = sorted(p.name for p in tmp_path.iterdir())
+    assert len(written) == 6
+    for name in written:
+        assert (tmp_path / name).read_bytes() == (ROOT / "samples" / name).read_bytes(), name
