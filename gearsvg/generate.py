@@ -213,8 +213,13 @@ def fit_curve(
     d3x, d3y = df(t1)
     p1x, p1y = p0x + d0x * dt / 3, p0y + d0y * dt / 3
     p2x, p2y = p3x - d3x * dt / 3, p3y - d3y * dt / 3
-    worst = 0.0
-    for k in range(1, 16):
+    piece = [Cubic(Vec(p0x, p0y), Vec(p1x, p1y), Vec(p2x, p2y), Vec(p3x, p3y))]
+    if depth >= 20:
+        return piece
+    # The piece is kept when every sample's distance is within the tolerance (a NaN distance
+    # never counts: max() would pass over it).  That does not depend on the samples' order,
+    # and one sample beyond it decides: so the middle ones, likeliest to be worst, go first.
+    for k in _SAMPLE_ORDER:
         # q = B(k/16), as Cubic.point computes it.
         t = k / 16
         u = 1.0 - t
@@ -231,11 +236,16 @@ def fit_curve(
                 break
             tau -= g / gg
         px, py = f(tau)
-        worst = max(worst, hypot(px - qx, py - qy))
-    if worst <= tolerance or depth >= 20:
-        return [Cubic(Vec(p0x, p0y), Vec(p1x, p1y), Vec(p2x, p2y), Vec(p3x, p3y))]
-    mid = (t0 + t1) / 2.0
-    return fit_curve(f, df, t0, mid, tolerance, depth + 1) + fit_curve(f, df, mid, t1, tolerance, depth + 1)
+        if hypot(px - qx, py - qy) > tolerance:
+            mid = (t0 + t1) / 2.0
+            return fit_curve(f, df, t0, mid, tolerance, depth + 1) + fit_curve(
+                f, df, mid, t1, tolerance, depth + 1
+            )
+    return piece
+
+
+#: The 15 samples of :func:`fit_curve`, B(k/16) for k = 1..15, middle first.
+_SAMPLE_ORDER = (8, 4, 12, 2, 6, 10, 14, 1, 3, 5, 7, 9, 11, 13, 15)
 
 
 class GeneratedFillet(NamedTuple):

@@ -171,6 +171,36 @@ def _error_function(c: Cubic) -> Callable[[float], float]:
     return err
 
 
+def _grid_errors(c: Cubic, grid: list[tuple[float, float, float, float]]) -> list[float]:
+    """``[err(t) for t in ts]`` of :func:`_error_function`, for interior parameters 0 < t < 1
+    given by their Bernstein weights (b0, b1, b2, b3): the same operations, in one pass."""
+    (x0, y0), (x1, y1), (x2, y2), (x3, y3) = c
+    hypot, atan2, sqrt, atan = math.hypot, math.atan2, math.sqrt, math.atan
+    pi = math.pi
+    two_pi = 2.0 * math.pi
+    out = []
+    for b0, b1, b2, b3 in grid:
+        px = b0 * x0 + b1 * x1 + b2 * x2 + b3 * x3
+        py = b0 * y0 + b1 * y1 + b2 * y2 + b3 * y3
+        r = hypot(px, py)
+        th = 0.0 if r <= 1.0 else sqrt(r * r - 1.0)
+        out.append(-((atan2(py, px) - (th - atan(th)) + pi) % two_pi - pi))
+    return out
+
+
+def _bernstein_weights(ts: list[float]) -> list[tuple[float, float, float, float]]:
+    """(b0, b1, b2, b3) of each t, as :meth:`Cubic.point` computes them."""
+    out = []
+    for t in ts:
+        u = 1.0 - t
+        out.append((u * u * u, 3.0 * u * u * t, 3.0 * u * t * t, t * t * t))
+    return out
+
+
+#: The interior grid of the least-squares start, t = i/MINIMAX_GRID for 0 < i < MINIMAX_GRID.
+_GRID = _bernstein_weights([i / MINIMAX_GRID for i in range(1, MINIMAX_GRID)])
+
+
 def _refine_extremum(
     err: Callable[[float], float], lo: float, mid: float, hi: float, sign: float
 ) -> tuple[float, float]:
@@ -208,7 +238,8 @@ def _extrema(c: Cubic, n: int = MINIMAX_GRID) -> list[tuple[float, float]]:
     """Interior local extrema (t, e) of the signed error of cubic c, in order of t."""
     err = _error_function(c)
     ts = [i / n for i in range(n + 1)]
-    es = [0.0] + [err(t) for t in ts[1:-1]] + [0.0]
+    grid = _GRID if n == MINIMAX_GRID else _bernstein_weights(ts[1:-1])
+    es = [0.0, *_grid_errors(c, grid), 0.0]
     out = []
     for i in range(1, n):
         e = es[i]
@@ -233,16 +264,14 @@ def _least_squares_lengths(theta0: float, theta1: float) -> tuple[float, float]:
     chord = (involute_point(1.0, theta1) - involute_point(1.0, theta0)).norm()
     a = b = chord / 3.0
     h = 1e-7 * chord
-    ts = [i / MINIMAX_GRID for i in range(1, MINIMAX_GRID)]
     for _ in range(6):
-        err = _error_function(_g1_cubic(theta0, theta1, a, b))
-        err_a = _error_function(_g1_cubic(theta0, theta1, a + h, b))
-        err_b = _error_function(_g1_cubic(theta0, theta1, a, b + h))
+        es = _grid_errors(_g1_cubic(theta0, theta1, a, b), _GRID)
+        es_a = _grid_errors(_g1_cubic(theta0, theta1, a + h, b), _GRID)
+        es_b = _grid_errors(_g1_cubic(theta0, theta1, a, b + h), _GRID)
         saa = sab = sbb = sae = sbe = 0.0
-        for t in ts:
-            e = err(t)
-            ga = (err_a(t) - e) / h
-            gb = (err_b(t) - e) / h
+        for e, e_a, e_b in zip(es, es_a, es_b, strict=True):
+            ga = (e_a - e) / h
+            gb = (e_b - e) / h
             saa += ga * ga
             sab += ga * gb
             sbb += gb * gb
