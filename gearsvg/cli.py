@@ -1572,5 +1572,11 @@ def accuracy(as_json: bool, units: str, **gear_kw: Any) -> None:
 
 
 def main() -> None:
-    """Console-script entry point."""
-    cli.main(prog_name="gearsvg")
+    """Console-script entry point (and ``python -m gearsvg``)."""
+    try:
+        cli.main(prog_name="gearsvg")
+    finally:
+        # The process ends here.  Its last garbage collections, at interpreter exit, would
+        # walk every object of click, svgwrite and gearsvg only to free them anyway; frozen,
+        # they are skipped (a few milliseconds of every run).  Files are closed by now.
+        gc.freeze()
