@@ -1,0 +1,129 @@
+"""Start-up: what a run imports, checked in real processes.
+
+gearsvg runs from makefiles, dozens of times a build; ``import ezdxf`` alone costs about
+0.3 s (it loads numpy) and ``import svgwrite`` about 0.06 s.  So an SVG run must not load
+ezdxf or numpy, and --help or --version neither writer.  (How long start-up takes is for
+benchmarks/run.py, not for the tests.)
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parent.parent
+
+#: Runs the command line in this process as the console script does, then prints the names
+#: of every module loaded, as JSON, to the file named by the first argument.
+RUNNER = """\
+import json, sys
+report, sys.argv = sys.argv[1], ["gearsvg", *sys.argv[2:]]
+code = 0
+try:
+    from gearsvg.cli import main
+    main()
+except SystemExit as e:
+    code = e.code
+with open(report, "w") as fh:
+    json.dump({"code": code, "modules": sorted(sys.modules)}, fh)
+"""
+
+
+def modules_after(tmp_path: Path, *args: str, code: str = RUNNER) -> set[str]:
+    report = tmp_path / "modules.json"
+    env = dict(os.environ, PYTHONPATH=str(ROOT))
+    r = subprocess.run(
+        [sys.executable, "-c", code, str(report), *args],
+        cwd=tmp_path,
+        env=env,
+        capture_output=True,
+        timeout=120,
+    )
+    assert r.returncode == 0, r.stderr.decode()
+    doc = json.loads(report.read_text())
+    assert doc["code"] in (0, None), r.stderr.decode()
+    return set(doc["modules"])
+
+
+def loaded(modules: set[str], package: str) -> bool:
+    return any(m == package or m.startswith(package + ".") for m in modules)
+
+
+def test_an_svg_run_loads_neither_ezdxf_nor_numpy(tmp_path: Path) -> None:
+    mods = modules_after(tmp_path, "gear", "-m", "3", "-z", "17", "-o", "x.svg")
+    assert (tmp_path / "x.svg").read_bytes().startswith(b"<?xml")
+    assert "svgwrite" in mods  # it did write the SVG
+    assert not loaded(mods, "ezdxf")
+    assert not loaded(mods, "numpy")
+    assert "gearsvg.writers.dxf" not in mods
+
+
+def test_a_dxf_run_loads_ezdxf(tmp_path: Path) -> None:
+    """The check above can fail: a DXF run does load ezdxf (and numpy)."""
+    mods = modules_after(tmp_path, "gear", "-m", "3", "-z", "17", "-o", "x.dxf")
+    assert loaded(mods, "ezdxf")
+    assert not loaded(mods, "svgwrite")
+
+
+@pytest.mark.parametrize(
+    "args",
+    [
+        pytest.param(["--help"], id="help"),
+        pytest.param(["--version"], id="version"),
+        pytest.param(["gear", "--help"], id="gear-help"),
+        pytest.param(["batch", "--help"], id="batch-help"),
+    ],
+)
+def test_help_and_version_load_no_writer(tmp_path: Path, args: list[str]) -> None:
+    mods = modules_after(tmp_path, *args)
+    assert "gearsvg.cli" in mods
+    for package in ("svgwrite", "ezdxf", "numpy"):
+        assert not loaded(mods, package), package
+    assert not loaded(mods, "gearsvg.writers")
+
+
+def test_an_svg_batch_loads_neither_ezdxf_nor_numpy(tmp_path: Path) -> None:
+    (tmp_path / "parts.toml").write_text(
+        '[[gear]]\noutput = "a.svg"\nmodule = 1\nteeth = 12\n'
+        '[[pair]]\noutput = "b.svg"\nmodule = 1\nteeth = 20\nmate = 30\n',
+        encoding="utf-8",
+    )
+    mods = modules_after(tmp_path, "batch", "parts.toml")
+    assert (tmp_path / "a.svg").exists() and (tmp_path / "b.svg").exists()
+    assert not loaded(mods, "ezdxf")
+    assert not loaded(mods, "numpy")
+
+
+def test_the_geometry_core_imports_no_io_library(tmp_path: Path) -> None:
+    code = (
+        "import json, sys\n"
+        "import gearsvg, gearsvg.spec, gearsvg.gear, gearsvg.tooth, gearsvg.generate, gearsvg.mesh,"
+        " gearsvg.rack, gearsvg.layout, gearsvg.accuracy\n"
+        "from gearsvg.spec import GearSpec\n"
+        "from gearsvg.gear import gear_drawing\n"
+        "gear_drawing(GearSpec(module_mm=3, teeth=17))\n"
+        "json.dump({'code': 0, 'modules': sorted(sys.modules)}, open(sys.argv[1], 'w'))\n"
+    )
+    mods = modules_after(tmp_path, code=code)
+    assert "gearsvg.gear" in mods
+    for package in ("click", "svgwrite", "ezdxf", "numpy"):
+        assert not loaded(mods, package), package
+
+
+def test_import_gearsvg_is_light(tmp_path: Path) -> None:
+    """``import gearsvg`` loads no geometry until a name is used; then it works."""
+    code = (
+        "import json, sys\n"
+        "import gearsvg\n"
+        "light = sorted(m for m in sys.modules if m.startswith('gearsvg'))\n"
+        "spec = gearsvg.GearSpec(module_mm=1, teeth=12)\n"
+        "data = gearsvg.to_svg(gearsvg.gear_drawing(spec))\n"
+        "assert data.startswith(b'<?xml')\n"
+        "json.dump({'code': 0, 'modules': light}, open(sys.argv[1], 'w'))\n"
+    )
+    assert modules_after(tmp_path, code=code) == {"gearsvg"}
