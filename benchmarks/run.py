@@ -1,0 +1,291 @@
+"""Where gearsvg's time goes, measured on whole processes (standard library only).
+
+    python3 benchmarks/run.py            # 15 runs of each start-up measurement
+    python3 benchmarks/run.py --runs 31  # more runs, steadier medians
+    python3 benchmarks/run.py --quick    # a smoke test: 1 run, small sizes
+
+Every measurement is the wall time of a fresh ``python -m gearsvg ...`` process (this
+checkout's gearsvg, first on PYTHONPATH), the median of several runs.  Each start-up time
+stands beside its floor, measured in the same rounds (the runs interleave, so that a busy
+machine slows both alike): the time of ``python -c "import click, svgwrite"`` or
+``python -c "import click, ezdxf"``, which no run of the command can beat.  A warm-up run
+first writes the bytecode caches, as installing the package does.
+
+It prints a Markdown table, with PASS or MISS against each target, and the machine:
+
+* the SVG and the DXF of a 17-tooth gear, against their floors (target: at most 1.3 × floor);
+* the marginal time of one more 17-tooth gear, written as SVG and as DXF, in a ``batch`` of
+  100 (target: 5 ms), and the SVG and DXF halves of it;
+* the time against tooth count (10 to 10000), the marginal time per tooth, and whether it
+  grows linearly (target: the 10000-tooth SVG in under 1 s);
+* the peak memory (maximum resident set) of the 10000-tooth gear.
+
+Timed targets belong here and not in the test suite, which only runs ``--quick``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import itertools
+import json
+import os
+import platform
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+from collections.abc import Callable, Sequence
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+
+#: Targets of issue 7.
+STARTUP_RATIO = 1.3
+BATCH_MARGINAL_S = 0.005
+BIG_TEETH = 10000
+BIG_SECONDS = 1.0
+#: Growth counts as linear while the time per tooth from 1000 to 10000 teeth is at most
+#: this many times that from 100 to 1000.
+LINEAR_SLACK = 1.5
+
+
+def child_env() -> dict[str, str]:
+    env = dict(os.environ)
+    env["PYTHONPATH"] = os.pathsep.join([str(ROOT), *filter(None, [env.get("PYTHONPATH")])])
+    env.pop("PYTHONDONTWRITEBYTECODE", None)  # as installed: compiled once, then cached
+    return env
+
+
+ENV = child_env()
+
+
+def gearsvg(*args: str) -> list[str]:
+    return [sys.executable, "-m", "gearsvg", *args]
+
+
+def run_once(cmd: Sequence[str], cwd: Path) -> tuple[float, int]:
+    """(wall seconds, peak resident set in KiB) of one process, which must succeed."""
+    start = time.perf_counter()
+    proc = subprocess.Popen(cmd, cwd=cwd, env=ENV, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+    assert proc.stderr is not None
+    err = proc.stderr.read()
+    _, status, usage = os.wait4(proc.pid, 0)
+    wall = time.perf_counter() - start
+    proc.returncode = os.waitstatus_to_exitcode(status)
+    if proc.returncode != 0:
+        raise SystemExit(f"benchmark command failed ({proc.returncode}): {' '.join(cmd)}\n{err.decode()}")
+    # ru_maxrss is in KiB on Linux, in bytes on macOS.
+    rss = usage.ru_maxrss // 1024 if sys.platform == "darwin" else usage.ru_maxrss
+    return wall, rss
+
+
+def medians(cmds: dict[str, Sequence[str]], runs: int, cwd: Path, warm: bool = True) -> dict[str, float]:
+    """Median wall time of each command, the runs of all commands interleaved."""
+    times: dict[str, list[float]] = {k: [] for k in cmds}
+    for c in cmds.values() if warm else ():  # warm-up: bytecode caches, file system caches
+        run_once(c, cwd)
+    for _ in range(runs):
+        for k, c in cmds.items():
+            times[k].append(run_once(c, cwd)[0])
+    return {k: statistics.median(v) for k, v in times.items()}
+
+
+def batch_file(path: Path, gears: int, formats: Sequence[str]) -> Path:
+    """A batch of ``gears`` different 17-tooth gears (modules 1.00, 1.01, ...), each
+    written in every one of ``formats``."""
+    lines = []
+    for i in range(gears):
+        for fmt in formats:
+            lines.append(f'[[gear]]\noutput = "g{i}.{fmt}"\nmodule = {1 + i / 100:.2f}\nteeth = 17\n')
+    path.write_text("\n".join(lines), encoding="utf-8")
+    return path
+
+
+#: Run in a child process: where one batch gear's time goes, in-process, per gear (medians
+#: over gears of different modules, so that nothing is reused from the gear before).
+PROBE = r"""
+import io, json, os, statistics, sys, tempfile, time
+from gearsvg.fileio import write_atomic
+from gearsvg.gear import gear_part
+from gearsvg.geometry import Drawing
+from gearsvg.spec import GearSpec
+from gearsvg.writers.dxf import DxfOptions, polyline_vertices, to_dxf
+from gearsvg.writers.svg import to_svg
+from ezdxf.document import Drawing as DxfDocument
+
+T = time.perf_counter
+out = {k: [] for k in ("geometry", "svg", "dxf", "dxf vertices", "ezdxf empty", "write")}
+folder = tempfile.mkdtemp()
+for i in range(int(sys.argv[1])):
+    t0 = T(); d = Drawing.of_parts([gear_part(GearSpec(module_mm=1 + i / 100, teeth=17))]); t1 = T()
+    svg = to_svg(d); t2 = T()
+    dxf = to_dxf(d); t3 = T()
+    polyline_vertices(d.contours[0], DxfOptions()); t4 = T()
+    DxfDocument.new("R2000").write(io.StringIO()); t5 = T()
+    write_atomic(os.path.join(folder, "g.svg"), svg); t6 = T()
+    for k, v in zip(out, (t1 - t0, t2 - t1, t3 - t2, t4 - t3, t5 - t4, t6 - t5)):
+        out[k].append(v)
+print(json.dumps({k: statistics.median(v) for k, v in out.items()}))
+"""
+
+
+def ms(seconds: float) -> str:
+    return f"{seconds * 1000:.1f} ms"
+
+
+def verdict(ok: bool) -> str:
+    return "PASS" if ok else "MISS"
+
+
+def machine() -> str:
+    cpu = platform.processor() or platform.machine()
+    try:
+        with open("/proc/cpuinfo", encoding="utf-8") as fh:
+            for line in fh:
+                if line.startswith("model name"):
+                    cpu = line.split(":", 1)[1].strip()
+                    break
+    except OSError:
+        pass
+    load = ""
+    if hasattr(os, "getloadavg"):
+        load = f", load average {os.getloadavg()[0]:.2f}"
+    return (
+        f"{cpu}, {os.cpu_count()} CPUs{load}; Python {platform.python_version()} "
+        f"({platform.python_implementation()}); {platform.system()} {platform.release()}"
+    )
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--runs", type=int, default=15, help="runs of each start-up measurement (default 15)")
+    parser.add_argument("--quick", action="store_true", help="a smoke test: 1 run and small sizes")
+    args = parser.parse_args(argv)
+    runs = 1 if args.quick else max(1, args.runs)
+    heavy_runs = 1 if args.quick else max(3, runs // 3)
+    gears = 3 if args.quick else 100
+    teeth_counts = (10, 30, 100) if args.quick else (10, 100, 1000, BIG_TEETH)
+    rows: list[tuple[str, str, str, str, str]] = []
+
+    def row(what: str, value: str, reference: str = "", target: str = "", result: str = "") -> None:
+        rows.append((what, value, reference, target, result))
+
+    with tempfile.TemporaryDirectory(prefix="gearsvg-bench-") as tmp:
+        cwd = Path(tmp)
+        print(f"benchmarking {ROOT} ({runs} runs) ...", file=sys.stderr)
+
+        # Start-up: the CLI beside its floor, interleaved.
+        t = medians(
+            {
+                "floor svg": [sys.executable, "-c", "import click, svgwrite"],
+                "svg": gearsvg("gear", "-m", "3", "-z", "17", "-o", "g.svg"),
+                "floor dxf": [sys.executable, "-c", "import click, ezdxf"],
+                "dxf": gearsvg("gear", "-m", "3", "-z", "17", "-o", "g.dxf"),
+                "version": gearsvg("--version"),
+            },
+            runs,
+            cwd,
+        )
+        for fmt in ("svg", "dxf"):
+            ratio = t[fmt] / t[f"floor {fmt}"]
+            lib = "svgwrite" if fmt == "svg" else "ezdxf"
+            row(
+                f"`gearsvg gear -m 3 -z 17 -o g.{fmt}`",
+                ms(t[fmt]),
+                f"{ms(t[f'floor {fmt}'])} (`import click, {lib}`): {ratio:.2f} ×",
+                f"≤ {STARTUP_RATIO} × floor",
+                verdict(ratio <= STARTUP_RATIO),
+            )
+        row("`gearsvg --version`", ms(t["version"]), f"{t['version'] / t['floor svg']:.2f} × the SVG floor")
+
+        # Batch: the marginal cost of one more gear.
+        files = {
+            "one": batch_file(cwd / "one.toml", 1, ("svg", "dxf")),
+            "many": batch_file(cwd / "many.toml", gears, ("svg", "dxf")),
+            "svg": batch_file(cwd / "svg.toml", gears, ("svg",)),
+            "one svg": batch_file(cwd / "one-svg.toml", 1, ("svg",)),
+            "dxf": batch_file(cwd / "dxf.toml", gears, ("dxf",)),
+            "one dxf": batch_file(cwd / "one-dxf.toml", 1, ("dxf",)),
+        }
+        b = medians({k: gearsvg("batch", str(p)) for k, p in files.items()}, heavy_runs, cwd, not args.quick)
+        both = (b["many"] - b["one"]) / (gears - 1)
+        row(
+            f"`batch`: each more 17-tooth gear, SVG + DXF ({gears} gears)",
+            ms(both),
+            f"{ms(b['one'])} for one gear, {ms(b['many'])} for {gears}",
+            f"≤ {ms(BATCH_MARGINAL_S)}",
+            verdict(both <= BATCH_MARGINAL_S),
+        )
+        for fmt in ("svg", "dxf"):
+            row(f"  SVG only, or DXF only: {fmt.upper()}", ms((b[fmt] - b[f"one {fmt}"]) / (gears - 1)))
+        probe = subprocess.run(
+            [sys.executable, "-c", PROBE, str(gears)], cwd=cwd, env=ENV, capture_output=True, text=True
+        )
+        if probe.returncode != 0:
+            raise SystemExit(f"probe failed:\n{probe.stderr}")
+        p = json.loads(probe.stdout)
+        row("  in-process, per gear: geometry (auto root: both roots built)", ms(p["geometry"]))
+        row("  in-process, per gear: SVG writer", ms(p["svg"]))
+        row(
+            "  in-process, per gear: DXF writer",
+            ms(p["dxf"]),
+            f"flattening {ms(p['dxf vertices'])}; an empty ezdxf document alone {ms(p['ezdxf empty'])}",
+        )
+        row("  in-process, per file: atomic write (fsync, rename)", ms(p["write"]))
+
+        # Growth with the tooth count.
+        sizes: dict[str, Sequence[str]] = {}
+        for z in teeth_counts:
+            for fmt in ("svg", "dxf"):
+                sizes[f"{fmt} {z}"] = gearsvg("gear", "-m", "1", "-z", str(z), "-o", f"big.{fmt}")
+        s = medians(sizes, heavy_runs, cwd, not args.quick)
+        for fmt in ("svg", "dxf"):
+            per: dict[int, float] = {}
+            for lo, hi in itertools.pairwise(teeth_counts):
+                per[hi] = (s[f"{fmt} {hi}"] - s[f"{fmt} {lo}"]) / (hi - lo)
+            for z in teeth_counts:
+                note = ""
+                if z in per:
+                    note = f"{per[z] * 1e6:.0f} µs per tooth from {teeth_counts[teeth_counts.index(z) - 1]}"
+                target = result = ""
+                if fmt == "svg" and z == BIG_TEETH:
+                    target, result = f"< {BIG_SECONDS:g} s", verdict(s[f"svg {z}"] < BIG_SECONDS)
+                row(f"`gearsvg gear -m 1 -z {z} -o big.{fmt}`", ms(s[f"{fmt} {z}"]), note, target, result)
+            last, before = teeth_counts[-1], teeth_counts[-2]
+            if before in per:
+                growth = per[last] / per[before]
+                row(
+                    f"{fmt.upper()} growth: time per tooth at {last} ÷ at {before}",
+                    f"{growth:.2f}",
+                    "1 is linear",
+                    f"≤ {LINEAR_SLACK}",
+                    verdict(growth <= LINEAR_SLACK),
+                )
+
+        # Peak memory of the largest gear.
+        z = teeth_counts[-1]
+        _, floor_rss = run_once([sys.executable, "-c", "import click, svgwrite"], cwd)
+        for fmt in ("svg", "dxf"):
+            _, rss = run_once(gearsvg("gear", "-m", "1", "-z", str(z), "-o", f"big.{fmt}"), cwd)
+            row(
+                f"peak memory, {z} teeth, {fmt.upper()}",
+                f"{rss / 1024:.0f} MiB",
+                f"`import click, svgwrite`: {floor_rss / 1024:.0f} MiB",
+            )
+
+    print_table(rows)
+    print(f"\nMachine: {machine()}. Medians of {runs} runs ({heavy_runs} for batches and sizes).")
+    return 0
+
+
+def print_table(rows: list[tuple[str, str, str, str, str]], out: Callable[[str], None] = print) -> None:
+    head = ("measurement", "median", "beside it", "target", "")
+    out("| " + " | ".join(head) + " |")
+    out("|" + "|".join(["---", "---:", "---", "---", "---"]) + "|")
+    for r in rows:
+        out("| " + " | ".join(r) + " |")
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,25 @@
+"""benchmarks/run.py runs: a smoke test of its quick mode, which checks no timing."""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+
+
+def test_quick_benchmark_prints_its_table() -> None:
+    r = subprocess.run(
+        [sys.executable, str(ROOT / "benchmarks" / "run.py"), "--quick"],
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
+    assert r.returncode == 0, r.stderr
+    lines = r.stdout.splitlines()
+    assert lines[0] == "| measurement | median | beside it | target |  |"
+    for needle in ("-o g.svg`", "-o g.dxf`", "`import click, svgwrite`", "`import click, ezdxf`", "`batch`"):
+        assert any(needle in line for line in lines), needle
+    assert any(line.startswith("| peak memory, 100 teeth, SVG |") for line in lines)
+    assert lines[-1].startswith("Machine: ")
