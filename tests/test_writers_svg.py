@@ -102,3 +102,48 @@ def test_options_change_only_the_look() -> None:
 def test_same_drawing_same_bytes() -> None:
     spec = GearSpec(module_mm=1, teeth=12)
     assert to_svg(gear_drawing(spec)) == to_svg(gear_drawing(spec))
+
+
+def _plain_path_data(contour: object, precision: int) -> str:
+    """The path data as the writer first wrote it: one fmt() per number, joined."""
+    from gearsvg.geometry import Arc, Cubic, Line
+    from gearsvg.numfmt import fmt
+
+    def xy(p: object) -> str:
+        return f"{fmt(p.x, precision)} {fmt(-p.y, precision)}"  # type: ignore[attr-defined]
+
+    segs = contour.segments  # type: ignore[attr-defined]
+    parts = [f"M {xy(segs[0].start)}"]
+    for seg in segs:
+        if isinstance(seg, Line):
+            parts.append(f"L {xy(seg.end)}")
+        elif isinstance(seg, Cubic):
+            parts.append(f"C {xy(seg.p1)} {xy(seg.p2)} {xy(seg.p3)}")
+        else:
+            assert isinstance(seg, Arc)
+            r = fmt(seg.radius, precision)
+            parts.append(f"A {r} {r} 0 {int(abs(seg.sweep) > math.pi)} {int(seg.sweep <= 0)} {xy(seg.end)}")
+    parts.append("Z")
+    return " ".join(parts)
+
+
+@pytest.mark.parametrize(
+    ("spec", "kerf", "precision"),
+    [
+        pytest.param(GearSpec(module_mm=3, teeth=17, pressure_angle_deg=25), 0.0, 5, id="article"),
+        pytest.param(
+            GearSpec(module_mm=1, teeth=300, root="generated"), 0.2, 3, id="8400-segments-across-chunks"
+        ),
+        pytest.param(GearSpec(module_mm=5, teeth=42, internal=True), 0.1, 12, id="ring"),
+        pytest.param(GearSpec(module_mm=2, teeth=40, bore_mm=10), 0.0, 1, id="bore"),
+    ],
+)
+def test_path_data_is_the_plain_formatting(spec: GearSpec, kerf: float, precision: int) -> None:
+    """Formatted in bulk and in chunks, the path data is what one fmt() per number gives."""
+    from gearsvg.writers.svg import PATH_CHUNK, path_data
+
+    contours = gear_drawing(spec, kerf).contours
+    if spec.teeth == 300:
+        assert len(contours[-1].segments) > 2 * PATH_CHUNK
+    for contour in contours:
+        assert path_data(contour, precision) == _plain_path_data(contour, precision)

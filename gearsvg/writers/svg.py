@@ -65,10 +65,14 @@ def path_data(contour: Contour, precision: int = DEFAULT_DECIMALS) -> str:
     a template of the commands, which is what makes a 10000-tooth gear quick.
     """
     first = contour.segments[0].start
+    done: list[str] = []
     pieces = ["M %s %s"]
     nums: list[float] = [first.x, -first.y]
     radii: dict[float, str] = {}
-    for seg in contour.segments:
+    for i, seg in enumerate(contour.segments):
+        if i % PATH_CHUNK == PATH_CHUNK - 1:  # a few thousand segments at a time: less memory
+            done.append(" ".join(pieces) % tuple(fmt_many(nums, precision)))
+            pieces, nums = [], []
         kind = type(seg)
         if kind is Cubic:
             _, (x1, y1), (x2, y2), (x3, y3) = seg  # type: ignore[misc]
@@ -89,7 +93,12 @@ def path_data(contour: Contour, precision: int = DEFAULT_DECIMALS) -> str:
             pieces.append(f"A {r} {r} 0 {large} {sweep} %s %s")
             nums += (end.x, -end.y)
     pieces.append("Z")
-    return " ".join(pieces) % tuple(fmt_many(nums, precision))
+    done.append(" ".join(pieces) % tuple(fmt_many(nums, precision)))
+    return " ".join(done)
+
+
+#: Segments formatted at a time by :func:`path_data`.
+PATH_CHUNK = 4096
 
 
 def to_svg(drawing: Drawing, options: SvgOptions | None = None) -> bytes:
