@@ -114,6 +114,8 @@ def _load(source: str) -> dict[str, Any]:
         doc: dict[str, Any] = tomllib.loads(text)
     except tomllib.TOMLDecodeError as e:
         raise BatchError([f"is not valid TOML: {e}"]) from None
+    except RecursionError:
+        raise BatchError(["is not valid TOML here: its arrays or tables nest too deeply"]) from None
     return doc
 
 
@@ -131,6 +133,8 @@ def _entries(doc: dict[str, Any]) -> tuple[list[Entry], list[str]]:
     errors: list[str] = []
     out: list[Entry] = []
     named: dict[str, str] = {}
+    if sum(len(v) for v in doc.values() if isinstance(v, list)) > MAX_ENTRIES:
+        return [], [_too_many()]
     for kind, tables in doc.items():
         if kind not in KINDS:
             hint = _hint(kind, KINDS)

@@ -293,6 +293,16 @@ INVALID = [
         id="not-toml",
     ),
     pytest.param(
+        "x = " + "[" * 5000 + "]" * 5000 + "\n",
+        ["is not valid TOML here: its arrays or tables nest too deeply"],
+        id="nested-too-deeply",
+    ),
+    pytest.param(
+        "gear = [" + "1, " * 10001 + "]\n",
+        ["has more than the 10000 entries a batch may hold; split it into several files"],
+        id="too-many-values",
+    ),
+    pytest.param(
         '[[gear]]\noutput = "a.svg"\nmodule = 0\nteeth = 2\n[[rack]]\nmodule = 1\n',
         [
             "gear[1]: key 'module': 0 is out of range (allowed: 0.01 to 1000 mm)",
