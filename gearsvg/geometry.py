@@ -12,7 +12,9 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable, Iterable, Iterator, Sequence
-from typing import NamedTuple, Union
+from itertools import repeat
+from operator import itemgetter
+from typing import Any, NamedTuple, Union
 
 __all__ = [
     "STITCH_TOLERANCE",
@@ -304,47 +306,54 @@ class Contour(NamedTuple):
             if gap > tolerance:
                 raise ValueError(f"contour pieces {i} and {i + 1} are {gap:.3g} mm apart")
         new = tuple.__new__  # Vec(x, y) etc. without the NamedTuple constructor's Python frame
-        kinds = [type(s) for s in segs]
         # Per segment, the points that turn with it: its start, and a cubic's inner control
-        # points or an arc's centre.  Its end is the next segment's start.
+        # points or an arc's centre.  Its end is the next segment's start: in a copy's list
+        # of points, after which come the next copy's first point and the arcs' radii and
+        # sweeps.  Each segment is then picked from that list by one itemgetter.
         points: list[Vec] = []
+        starts: list[int] = []
         for seg in segs:
+            starts.append(len(points))
             if isinstance(seg, Cubic):
                 points += (seg.p0, seg.p1, seg.p2)
             elif isinstance(seg, Arc):
                 points += (seg.start, seg.center)
             else:
                 points.append(seg.start)
-        copies: list[list[Vec]] = [points]
-        for k in range(1, count):
+        after = len(points)
+        consts: list[float] = []
+        builders: list[tuple[type, Callable[[list[Any]], tuple[Any, ...]]]] = []
+        for i, seg in enumerate(segs):
+            j = starts[i]
+            end = starts[i + 1] if i + 1 < len(segs) else after
+            if isinstance(seg, Cubic):
+                builders.append((Cubic, itemgetter(j, j + 1, j + 2, end)))
+            elif isinstance(seg, Arc):
+                r = after + 1 + len(consts)
+                consts += (seg.radius, seg.sweep)
+                builders.append((Arc, itemgetter(j, end, j + 1, r, r + 1)))
+            else:
+                builders.append((Line, itemgetter(j, end)))
+        xs = [p.x for p in points]
+        ys = [p.y for p in points]
+        vecs = repeat(Vec)
+
+        def turned(k: int) -> list[Vec]:
+            if k in (0, count):
+                return points
             c, s = math.cos(k * pitch), math.sin(k * pitch)
-            copies.append([new(Vec, (p.x * c - p.y * s, p.x * s + p.y * c)) for p in points])
+            # Vec(p.x·c − p.y·s, p.x·s + p.y·c), as rotation() computes it, made in bulk.
+            turned_x = [x * c - y * s for x, y in zip(xs, ys, strict=True)]
+            turned_y = [x * s + y * c for x, y in zip(xs, ys, strict=True)]
+            return list(map(new, vecs, zip(turned_x, turned_y, strict=True)))
+
         out: list[Segment] = []
-        n = len(segs)
+        pts = points
         for k in range(count):
-            pts = copies[k]
-            after = copies[k + 1][0] if k + 1 < count else points[0]
-            j = 0
-            # Indices into pts of each segment's start, to find the next start.
-            for i in range(n):
-                kind = kinds[i]
-                if kind is Cubic:
-                    p0, p1, p2 = pts[j], pts[j + 1], pts[j + 2]
-                    j += 3
-                    end = pts[j] if i + 1 < n else after
-                    out.append(new(Cubic, (p0, p1, p2, end)))
-                elif kind is Arc:
-                    a = segs[i]
-                    assert isinstance(a, Arc)
-                    start, centre = pts[j], pts[j + 1]
-                    j += 2
-                    end = pts[j] if i + 1 < n else after
-                    out.append(new(Arc, (start, end, centre, a.radius, a.sweep)))
-                else:
-                    start = pts[j]
-                    j += 1
-                    end = pts[j] if i + 1 < n else after
-                    out.append(new(Line, (start, end)))
+            following = turned(k + 1)
+            ext = [*pts, following[0], *consts]
+            out += [new(cls, pick(ext)) for cls, pick in builders]
+            pts = following
         return Contour(tuple(out), layer)
 
     def mapped(self, f: PointMap, flips: bool = False) -> Contour:
@@ -451,13 +460,18 @@ class Drawing(NamedTuple):
 
     def bounds(self) -> tuple[float, float, float, float]:
         """(xmin, ymin, xmax, ymax) of every contour and mark, in mm (text by its anchor)."""
-        xs: list[float] = []
-        ys: list[float] = []
+        # The extent points of every segment, in order: a cubic's or a line's own points are
+        # the segment itself (a tuple of Vecs), so they are taken in bulk.
+        points: list[Vec] = []
         for c in self.contours:
             for seg in c.segments:
-                for p in _extent_points(seg):
-                    xs.append(p.x)
-                    ys.append(p.y)
+                kind = type(seg)
+                if kind is Cubic or kind is Line:
+                    points += seg  # type: ignore[arg-type]
+                else:
+                    points += _extent_points(seg)
+        xs: list[float] = [p[0] for p in points]
+        ys: list[float] = [p[1] for p in points]
         for mk in self.marks:
             if isinstance(mk, MarkLine):
                 xs += [mk.start.x, mk.end.x]
