@@ -1250,12 +1250,12 @@ parts.toml:
 def batch(file: str, dry_run: bool) -> int:
     """Write many drawings, listed in a TOML file, from one process.
 
-    Each [[gear]], [[pair]], [[planetary]] or [[rack]] table is one drawing: an output file
-    and that command's long options without their dashes (pressure-angle = 25, plate = true).
-    Every entry is checked before anything is written (exit status 2 on any error); then each
-    is written atomically.  An entry whose geometry fails is reported by its name and reason,
-    the others are still written, and the exit status is 1.  --dry-run prints, for each entry,
-    its output, format and name, separated by tabs.
+    Each [[gear]], [[pair]], [[planetary]] or [[rack]] table is one drawing: its output, and
+    that command's options, named as --help names them but without the dashes.  Every entry
+    is checked before anything is written (exit status 2 on any error); then each is written
+    atomically.  An entry whose geometry fails is reported by its name and reason, the others
+    are still written, and the exit status is 1.  --dry-run prints, for each entry, its
+    output, format and name, separated by tabs.
     """
     from .batch import run_batch
 

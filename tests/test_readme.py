@@ -5,6 +5,7 @@ from __future__ import annotations
 import os
 import re
 import shlex
+import shutil
 import subprocess
 import sys
 from pathlib import Path
@@ -47,6 +48,13 @@ def test_ci_runs_the_readme_test_command() -> None:
 def test_readme_command_runs(command: str, tmp_path: Path) -> None:
     env = dict(os.environ, PYTHONPATH=str(ROOT))
     args = shlex.split(command.split(" > ", 1)[0])
+    # Files that a command reads (samples/batch.toml) are the repository's, as when it is run
+    # from the repository's root; what it writes goes to the empty folder.
+    for arg in args[1:]:
+        source = ROOT / arg
+        if not arg.startswith("-") and not Path(arg).is_absolute() and source.is_file():
+            (tmp_path / arg).parent.mkdir(parents=True, exist_ok=True)
+            shutil.copyfile(source, tmp_path / arg)
     r = subprocess.run(
         [sys.executable, "-m", "gearsvg", *args[1:]], cwd=tmp_path, env=env, capture_output=True, timeout=120
     )
