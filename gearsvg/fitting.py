@@ -144,7 +144,16 @@ def extrema(e: Callable[[float], float], n: int) -> list[tuple[float, float]]:
 
 
 def _segment_error(curve: ExactCurve, seg: Segment, a: float, b: float) -> Callable[[float], float]:
-    """Signed deviation of seg(s) from the curve, its foot looked for near a + (b − a)·s."""
+    """Signed deviation of seg(s) from the curve, its foot looked for near a + (b − a)·s.
+
+    A curve may offer ``segment_error(seg, a, b)``: the same function, bit for bit, made
+    faster (the unit involute's, for cubics), or None where it has none.
+    """
+    fast = getattr(curve, "segment_error", None)
+    if fast is not None:
+        e_fast: Callable[[float], float] | None = fast(seg, a, b)
+        if e_fast is not None:
+            return e_fast
 
     def e(s: float) -> float:
         return curve.error(seg.point(s), a + (b - a) * s)
