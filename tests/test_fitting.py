@@ -120,3 +120,27 @@ def test_greedy_cover_is_minimal() -> None:
 def test_greedy_cover_refuses_what_cannot_be_met() -> None:
     with pytest.raises(ValueError, match="tolerance 1e-06 cannot be met"):
         greedy_cover(0.0, 1.0, 1e-6, lambda a, b: 1.0, 3.0)
+
+
+@pytest.mark.parametrize("kind", ["cubic", "arc", "line"])
+def test_unit_involute_fast_error_is_the_generic_error_bit_for_bit(kind: str) -> None:
+    """The unit involute's segment_error closure (the fits' fast path) gives exactly
+    deviation(seg.point(t)), so that a fit made through it is the same to the last bit."""
+    from gearsvg.geometry import Arc, Cubic, Line
+    from gearsvg.involute import UNIT_INVOLUTE, deviation, involute_point, minimax_cubic
+
+    t0, t1 = 0.15, 0.55
+    p0, p1 = involute_point(1.0, t0), involute_point(1.0, t1)
+    seg: Cubic | Arc | Line
+    if kind == "cubic":
+        seg = minimax_cubic(t0, t1)
+    elif kind == "arc":
+        centre = Vec(0.1, 0.05)
+        seg = Arc.between(p0, p1, centre, (p0 - centre).norm(), True)
+    else:
+        seg = Line(p0, p1)
+    fast = UNIT_INVOLUTE.segment_error(seg, t0, t1)
+    assert fast is not None
+    for k in range(101):
+        t = k / 100
+        assert fast(t) == deviation(seg.point(t)), t

@@ -11,6 +11,7 @@ import pytest
 import svgelements
 
 from gearsvg.gear import gear_drawing
+from gearsvg.numfmt import fmt
 from gearsvg.spec import GearSpec
 from gearsvg.writers.svg import SvgOptions, to_svg
 from tests.oracle import ExactGear, pieces_of
@@ -147,3 +148,37 @@ def test_path_data_is_the_plain_formatting(spec: GearSpec, kerf: float, precisio
         assert len(contours[-1].segments) > 2 * PATH_CHUNK
     for contour in contours:
         assert path_data(contour, precision) == _plain_path_data(contour, precision)
+
+
+@pytest.mark.parametrize(
+    "spec",
+    [
+        pytest.param(GearSpec(module_mm=2, teeth=12, bore_mm=6), id="bored"),
+        pytest.param(GearSpec(module_mm=1, teeth=40, internal=True, outer_diameter_mm=52), id="ring"),
+    ],
+)
+def test_path_data_spliced_in_is_what_svgwrite_writes(spec: GearSpec) -> None:
+    """to_svg puts each path's data in after svgwrite has serialised the document; the bytes
+    are those of svgwrite writing the data itself, which only holds characters XML leaves be."""
+    import svgwrite
+
+    from gearsvg.writers.svg import document_size, marks_group, page_box, path_data
+
+    drawing = gear_drawing(spec, marks=True)
+    options = SvgOptions()
+    x, y, w, h = page_box(drawing, options)
+    dwg = svgwrite.Drawing(
+        size=document_size(w, h, options.units),
+        viewBox=f"{fmt(x, 3)} {fmt(-(y + h), 3)} {fmt(w, 3)} {fmt(h, 3)}",
+        debug=False,
+        profile="full",
+    )
+    sw = fmt(options.stroke_width_mm, 4)
+    for i, contour in enumerate(drawing.contours):
+        d = path_data(contour, options.precision)
+        assert set(d) <= set("0123456789.- MCLAZ"), "path data that XML would escape"
+        dwg.add(dwg.path(d=d, id=f"cut{i}", fill="none", stroke=options.stroke, stroke_width=sw))
+    if drawing.marks:
+        dwg.add(marks_group(dwg, drawing, options, sw))
+    expected = ('<?xml version="1.0" encoding="utf-8" ?>\n' + dwg.tostring() + "\n").encode("utf-8")
+    assert to_svg(drawing, options) == expected

@@ -115,10 +115,16 @@ def to_svg(drawing: Drawing, options: SvgOptions | None = None) -> bytes:
         profile="full",
     )
     sw = fmt(options.stroke_width_mm, 4)
+    # Path data is put in after svgwrite has written the document: ElementTree would copy and
+    # scan megabytes of it for characters to escape, and it has none (digits, signs, points,
+    # spaces and command letters), so the bytes are the same.
+    paths: dict[str, str] = {}
     for i, contour in enumerate(drawing.contours):
+        slot = f"@path{i}@"
+        paths[slot] = path_data(contour, p)
         dwg.add(
             dwg.path(
-                d=path_data(contour, p),
+                d=slot,
                 id=f"cut{i}",
                 fill="none",
                 stroke=options.stroke,
@@ -128,7 +134,12 @@ def to_svg(drawing: Drawing, options: SvgOptions | None = None) -> bytes:
     if drawing.marks:
         dwg.add(marks_group(dwg, drawing, options, sw))
     body: str = dwg.tostring()
-    return ('<?xml version="1.0" encoding="utf-8" ?>\n' + body + "\n").encode("utf-8")
+    head, *rest = body.split('d="@path')
+    out = [head]
+    for piece in rest:
+        index, tail = piece.split('@"', 1)
+        out += ('d="', paths[f"@path{index}@"], '"', tail)
+    return ('<?xml version="1.0" encoding="utf-8" ?>\n' + "".join(out) + "\n").encode("utf-8")
 
 
 def marks_group(dwg: Any, drawing: Drawing, options: SvgOptions, sw: str, name: str = "marks") -> Any:
