@@ -236,7 +236,10 @@ def fit_curve(
             gg = dpx * dpx + dpy * dpy
             if gg == 0.0:
                 break
-            tau -= g / gg
+            nxt = tau - g / gg
+            if nxt == tau:  # a fixed point: every further step would be this one
+                break
+            tau = nxt
         px, py = f(tau)
         if hypot(px - qx, py - qy) > tolerance:
             mid = (t0 + t1) / 2.0
