@@ -11,6 +11,7 @@ import pytest
 import svgelements
 
 from gearsvg.gear import gear_drawing
+from gearsvg.numfmt import fmt
 from gearsvg.spec import GearSpec
 from gearsvg.writers.svg import SvgOptions, to_svg
 from tests.oracle import ExactGear, pieces_of
@@ -102,3 +103,82 @@ def test_options_change_only_the_look() -> None:
 def test_same_drawing_same_bytes() -> None:
     spec = GearSpec(module_mm=1, teeth=12)
     assert to_svg(gear_drawing(spec)) == to_svg(gear_drawing(spec))
+
+
+def _plain_path_data(contour: object, precision: int) -> str:
+    """The path data as the writer first wrote it: one fmt() per number, joined."""
+    from gearsvg.geometry import Arc, Cubic, Line
+    from gearsvg.numfmt import fmt
+
+    def xy(p: object) -> str:
+        return f"{fmt(p.x, precision)} {fmt(-p.y, precision)}"  # type: ignore[attr-defined]
+
+    segs = contour.segments  # type: ignore[attr-defined]
+    parts = [f"M {xy(segs[0].start)}"]
+    for seg in segs:
+        if isinstance(seg, Line):
+            parts.append(f"L {xy(seg.end)}")
+        elif isinstance(seg, Cubic):
+            parts.append(f"C {xy(seg.p1)} {xy(seg.p2)} {xy(seg.p3)}")
+        else:
+            assert isinstance(seg, Arc)
+            r = fmt(seg.radius, precision)
+            parts.append(f"A {r} {r} 0 {int(abs(seg.sweep) > math.pi)} {int(seg.sweep <= 0)} {xy(seg.end)}")
+    parts.append("Z")
+    return " ".join(parts)
+
+
+@pytest.mark.parametrize(
+    ("spec", "kerf", "precision"),
+    [
+        pytest.param(GearSpec(module_mm=3, teeth=17, pressure_angle_deg=25), 0.0, 5, id="article"),
+        pytest.param(
+            GearSpec(module_mm=1, teeth=300, root="generated"), 0.2, 3, id="8400-segments-across-chunks"
+        ),
+        pytest.param(GearSpec(module_mm=5, teeth=42, internal=True), 0.1, 12, id="ring"),
+        pytest.param(GearSpec(module_mm=2, teeth=40, bore_mm=10), 0.0, 1, id="bore"),
+    ],
+)
+def test_path_data_is_the_plain_formatting(spec: GearSpec, kerf: float, precision: int) -> None:
+    """Formatted in bulk and in chunks, the path data is what one fmt() per number gives."""
+    from gearsvg.writers.svg import PATH_CHUNK, path_data
+
+    contours = gear_drawing(spec, kerf).contours
+    if spec.teeth == 300:
+        assert len(contours[-1].segments) > 2 * PATH_CHUNK
+    for contour in contours:
+        assert path_data(contour, precision) == _plain_path_data(contour, precision)
+
+
+@pytest.mark.parametrize(
+    "spec",
+    [
+        pytest.param(GearSpec(module_mm=2, teeth=12, bore_mm=6), id="bored"),
+        pytest.param(GearSpec(module_mm=1, teeth=40, internal=True, outer_diameter_mm=52), id="ring"),
+    ],
+)
+def test_path_data_spliced_in_is_what_svgwrite_writes(spec: GearSpec) -> None:
+    """to_svg puts each path's data in after svgwrite has serialised the document; the bytes
+    are those of svgwrite writing the data itself, which only holds characters XML leaves be."""
+    import svgwrite
+
+    from gearsvg.writers.svg import document_size, marks_group, page_box, path_data
+
+    drawing = gear_drawing(spec, marks=True)
+    options = SvgOptions()
+    x, y, w, h = page_box(drawing, options)
+    dwg = svgwrite.Drawing(
+        size=document_size(w, h, options.units),
+        viewBox=f"{fmt(x, 3)} {fmt(-(y + h), 3)} {fmt(w, 3)} {fmt(h, 3)}",
+        debug=False,
+        profile="full",
+    )
+    sw = fmt(options.stroke_width_mm, 4)
+    for i, contour in enumerate(drawing.contours):
+        d = path_data(contour, options.precision)
+        assert set(d) <= set("0123456789.- MCLAZ"), "path data that XML would escape"
+        dwg.add(dwg.path(d=d, id=f"cut{i}", fill="none", stroke=options.stroke, stroke_width=sw))
+    if drawing.marks:
+        dwg.add(marks_group(dwg, drawing, options, sw))
+    expected = ('<?xml version="1.0" encoding="utf-8" ?>\n' + dwg.tostring() + "\n").encode("utf-8")
+    assert to_svg(drawing, options) == expected

@@ -8,11 +8,10 @@ coordinates themselves (svg_y = −y), which also swaps every arc's sweep direct
 from __future__ import annotations
 
 import math
-from decimal import Decimal
 from typing import Any, NamedTuple
 
-from ..geometry import Arc, Contour, Cubic, Drawing, Line, MarkCircle, MarkLine, MarkText, Vec
-from ..numfmt import DEFAULT_DECIMALS, fmt
+from ..geometry import Arc, Contour, Cubic, Drawing, Line, MarkCircle, MarkLine, MarkText
+from ..numfmt import DEFAULT_DECIMALS, fmt, fmt_many
 
 __all__ = ["SvgOptions", "marks_group", "path_data", "to_svg"]
 
@@ -68,6 +67,8 @@ def _half_circle_radius(seg: Arc, r: str, precision: int) -> str:
     decimal integers, so a circle whose end points round exactly keeps its written radius.
     """
 
+    from decimal import Decimal  # only here: half circles are few, and start-up counts
+
     def units(x: float) -> int:
         return int(Decimal(fmt(x, precision)).scaleb(precision))
 
@@ -86,28 +87,48 @@ def path_data(contour: Contour, precision: int = DEFAULT_DECIMALS) -> str:
 
     Arcs: A r r 0 large sweep x y, where a CCW arc (in y-up terms) has sweep flag 0 once y
     is flipped, and large is 1 when |sweep| > π.
+
+    Every number is written as :func:`~gearsvg.numfmt.fmt` writes it; the coordinates of the
+    whole contour are formatted in one run (:func:`~gearsvg.numfmt.fmt_many`) and dropped into
+    a template of the commands, which is what makes a 10000-tooth gear quick.
     """
-
-    def xy(p: Vec) -> str:
-        return f"{fmt(p.x, precision)} {fmt(-p.y, precision)}"
-
     first = contour.segments[0].start
-    parts = [f"M {xy(first)}"]
-    for seg in contour.segments:
-        if isinstance(seg, Line):
-            parts.append(f"L {xy(seg.end)}")
-        elif isinstance(seg, Cubic):
-            parts.append(f"C {xy(seg.p1)} {xy(seg.p2)} {xy(seg.p3)}")
+    done: list[str] = []
+    pieces = ["M %s %s"]
+    nums: list[float] = [first.x, -first.y]
+    radii: dict[float, str] = {}
+    for i, seg in enumerate(contour.segments):
+        if i % PATH_CHUNK == PATH_CHUNK - 1:  # a few thousand segments at a time: less memory
+            done.append(" ".join(pieces) % tuple(fmt_many(nums, precision)))
+            pieces, nums = [], []
+        kind = type(seg)
+        if kind is Cubic:
+            _, (x1, y1), (x2, y2), (x3, y3) = seg  # type: ignore[misc]
+            pieces.append("C %s %s %s %s %s %s")
+            nums += (x1, -y1, x2, -y2, x3, -y3)
+        elif kind is Line:
+            end = seg.end
+            pieces.append("L %s %s")
+            nums += (end.x, -end.y)
         else:
             assert isinstance(seg, Arc)
             large = 1 if abs(seg.sweep) > math.pi else 0
             sweep = 0 if seg.sweep > 0 else 1
-            r = fmt(seg.radius, precision)
+            r = radii.get(seg.radius)
+            if r is None:
+                r = radii[seg.radius] = fmt(seg.radius, precision)
             if abs(abs(seg.sweep) - math.pi) <= 1e-9:
                 r = _half_circle_radius(seg, r, precision)
-            parts.append(f"A {r} {r} 0 {large} {sweep} {xy(seg.end)}")
-    parts.append("Z")
-    return " ".join(parts)
+            end = seg.end
+            pieces.append(f"A {r} {r} 0 {large} {sweep} %s %s")
+            nums += (end.x, -end.y)
+    pieces.append("Z")
+    done.append(" ".join(pieces) % tuple(fmt_many(nums, precision)))
+    return " ".join(done)
+
+
+#: Segments formatted at a time by :func:`path_data`.
+PATH_CHUNK = 4096
 
 
 def to_svg(drawing: Drawing, options: SvgOptions | None = None) -> bytes:
@@ -124,10 +145,16 @@ def to_svg(drawing: Drawing, options: SvgOptions | None = None) -> bytes:
         profile="full",
     )
     sw = fmt(options.stroke_width_mm, 4)
+    # Path data is put in after svgwrite has written the document: ElementTree would copy and
+    # scan megabytes of it for characters to escape, and it has none (digits, signs, points,
+    # spaces and command letters), so the bytes are the same.
+    paths: dict[str, str] = {}
     for i, contour in enumerate(drawing.contours):
+        slot = f"@path{i}@"
+        paths[slot] = path_data(contour, p)
         dwg.add(
             dwg.path(
-                d=path_data(contour, p),
+                d=slot,
                 id=f"cut{i}",
                 fill="none",
                 stroke=options.stroke,
@@ -137,7 +164,12 @@ def to_svg(drawing: Drawing, options: SvgOptions | None = None) -> bytes:
     if drawing.marks:
         dwg.add(marks_group(dwg, drawing, options, sw))
     body: str = dwg.tostring()
-    return ('<?xml version="1.0" encoding="utf-8" ?>\n' + body + "\n").encode("utf-8")
+    head, *rest = body.split('d="@path')
+    out = [head]
+    for piece in rest:
+        index, tail = piece.split('@"', 1)
+        out += ('d="', paths[f"@path{index}@"], '"', tail)
+    return ('<?xml version="1.0" encoding="utf-8" ?>\n' + "".join(out) + "\n").encode("utf-8")
 
 
 def marks_group(dwg: Any, drawing: Drawing, options: SvgOptions, sw: str, name: str = "marks") -> Any:
