@@ -292,12 +292,48 @@ CASES = [
 ]
 
 
+def toml(text: str, name: str = "parts.toml") -> Callable[[Path], None]:
+    """A setup that writes a batch file into the run's folder."""
+
+    def write(folder: Path) -> None:
+        (folder / name).write_text(text, encoding="utf-8")
+
+    return write
+
+
+GEAR_ENTRY = '[[gear]]\nmodule = 2\nteeth = 20\noutput = "out.svg"\n'
+BATCH = ["batch", "parts.toml"]
+
+CASES += [
+    # Batch files (issue 7): every problem is found before anything is written.
+    Case("batch-malformed", BATCH, 2, ["parts.toml", "not valid TOML", "line 1"],
+         setup=toml("[[gear]\nmodule = 2\n")),
+    Case("batch-unknown-key", BATCH, 2, ["gear\\[1\\]", "unknown key 'colour'"],
+         setup=toml(GEAR_ENTRY + 'colour = "red"\n')),
+    Case("batch-duplicate-output", BATCH, 2, ["gear\\[2\\]", "'output'", "out.svg", "gear\\[1\\] writes too"],
+         setup=toml(GEAR_ENTRY + GEAR_ENTRY.replace("module = 2", "module = 3"))),
+    Case("batch-wrong-type", BATCH, 2, ["gear\\[1\\]", "'teeth'", "expected a number", "string"],
+         setup=toml(GEAR_ENTRY.replace("teeth = 20", 'teeth = "twenty"'))),
+    Case("batch-out-of-range", BATCH, 2, ["gear\\[1\\]", "'teeth'", "3 to 20000"],
+         setup=toml(GEAR_ENTRY.replace("teeth = 20", "teeth = 10000000")), quick=True),
+    Case("batch-second-entry-bad", BATCH, 2, ["gear\\[2\\]", "'teeth'", "3 to 20000"],
+         setup=toml(GEAR_ENTRY + GEAR_ENTRY.replace("teeth = 20", "teeth = 2").replace("out.svg", "b.svg"))),
+    Case("batch-unknown-table", BATCH, 2, ["unknown table 'worm'", "gear, pair, planetary, rack"],
+         setup=toml('[[worm]]\nmodule = 2\noutput = "out.svg"\n')),
+    Case("batch-1e6-entries", BATCH, 2, ["more than the 10000 entries"], setup=toml("[[gear]]\n" * 10**6),
+         quick=True),
+    Case("batch-over-16-mib", BATCH, 2, ["larger than the 16 MiB"], setup=toml("[[gear]]\n" * 2 * 10**6),
+         quick=True),
+    Case("batch-missing-file", ["batch", "missing.toml"], 2, ["missing.toml", "cannot read", "No such file"]),
+]  # fmt: skip
+
+
 def case_params() -> list[object]:
     out = []
     for c in CASES:
         out.append(pytest.param(c, False, id=c.id))
         # Where the target can exist as a file, again with an older file in its place.
-        if c.out is not None and c.setup is None and "/" not in c.out:
+        if c.out is not None and (c.setup is None or c.args[0] == "batch") and "/" not in c.out:
             out.append(pytest.param(c, True, id=f"{c.id}-over-old-file"))
     return out
 
