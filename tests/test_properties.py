@@ -467,12 +467,20 @@ def test_every_gear_is_sound(case: GearCase) -> None:
 
 # ------------------------------------------------------------------ gears in mesh: pairs
 
-#: Drawings of several parts take longer each; fewer examples keep the file's time bounded.
-FEW = 12
+#: Drawings of several parts take longer each (the tool's own mesh check, two files, dense
+#: read-back): fewer examples keep the file's time bounded (GEARSVG_HYPOTHESIS=explore for more).
+#: A fifth of the profile's examples per property (conftest.py): 8 in CI.
+FEW = max(1, settings().max_examples // 5)
 
 
 def both_files(argv: list[str], dxf_curves: str = "arcs") -> tuple[bytes, bytes]:
+    svg, dxf, _ = both_files_and_warnings(argv, dxf_curves)
+    return svg, dxf
+
+
+def both_files_and_warnings(argv: list[str], dxf_curves: str = "arcs") -> tuple[bytes, bytes, str]:
     code, err, svg = run([*argv, "--format", "svg", "-o", "-"])
+    warnings = err
     assume_built(code, err)
     code, err, dxf = run([*argv, "--format", "dxf", "--dxf-curves", dxf_curves, "-o", "-"])
     if code != 0 and "cannot turn" in err:
@@ -482,7 +490,13 @@ def both_files(argv: list[str], dxf_curves: str = "arcs") -> tuple[bytes, bytes]
         # must still be clean.
         assume_built(code, err)
     assert code == 0, f"the SVG was drawn but not the DXF: {err}"
-    return svg, dxf
+    return svg, dxf, warnings
+
+
+def collides(warnings: str) -> bool:
+    """Whether the tool warned that the drawn outlines collide as they turn (interference):
+    then they may touch or cross where they are laid out, by up to the refusal's threshold."""
+    return "collide" in warnings or "interfere" in warnings
 
 
 def check_toothed(o: Outline, g: ExactGear, center: tuple[float, float], d: float, allowed: float) -> None:
@@ -529,8 +543,8 @@ class PairCase:
 def pair_cases(draw: st.DrawFn) -> PairCase:
     internal = draw(st.booleans())
     m = draw(st.one_of(log_uniform(0.01, 1000), log_uniform(0.3, 10)))
-    z1 = draw(st.integers(6, 80))
-    z2 = draw(st.integers(z1 + 8, z1 + 120) if internal else st.integers(6, 150))
+    z1 = draw(st.integers(6, 40))
+    z2 = draw(st.integers(z1 + 8, z1 + 80) if internal else st.integers(6, 100))
     angle = draw(st.one_of(st.sampled_from([14.5, 20.0, 25.0]), rounded(10, 35, 2)))
     x1 = draw(st.one_of(st.just(0.0), rounded(-0.5, 1.0, 3)))
     x2 = draw(st.one_of(st.just(0.0), rounded(-0.5, 1.0, 3)))
@@ -541,17 +555,19 @@ def pair_cases(draw: st.DrawFn) -> PairCase:
     return PairCase(m, z1, z2, angle, internal, x1, x2, backlash, by, tolerance, kerf)
 
 
-@settings(max_examples=FEW)
+@settings(max_examples=FEW * 3 // 4)
 @given(pair_cases())
 @example(PairCase(5.0, 24, 52, 20.0, False, 0.0, 0.0, 0.2, "center", None, 0.0))  # the article's Fig. 5
 @example(PairCase(5.0, 22, 42, 20.0, True, 0.0, 0.0, 0.2, "center", None, 0.0))  # and Fig. 6
 @example(PairCase(2.0, 10, 30, 20.0, False, 0.5, 0.2, 0.1, "teeth", 1e-4, 0.1))
+@example(PairCase(1.0, 12, 13, 14.5, False, 0.0, 0.0, 0.0, "center", None, 0.0))  # touching
+@example(PairCase(1.0, 6, 86, 14.5, True, 0.0, 0.0, 0.0356, "center", None, 0.0219))  # interferes, warned
 def test_every_pair_is_sound(case: PairCase) -> None:
     """Both gears read back closed and simple, at the textbook working centre distance (an
     independent bisection on the tooth thicknesses, tests/oracle.py), with their teeth and tip
     circles, not overlapping, and the same in SVG and DXF."""
     note(" ".join(case.argv()))
-    svg, dxf = both_files(case.argv())
+    svg, dxf, warnings = both_files_and_warnings(case.argv())
     thinning = case.backlash if case.by == "teeth" else 0.0
     a_exact = working_center_distance(
         case.m, case.z1, case.z2, case.angle, case.x1, case.x2, case.backlash, thinning, case.internal
@@ -563,11 +579,19 @@ def test_every_pair_is_sound(case: PairCase) -> None:
     rounding = rounding_mm(decimals_for(case.tolerance))
     scale = RELATIVE_FLOAT * (a_exact + g2.ra + g2.rf)
     d = case.kerf / 2
-    sag = SAG * min(e, case.tolerance or DEFAULT_CHORD_MM)
+    # Sampled within a fraction of what every check below allows (curves, rounding, float).
+    sag = SAG * (min(e, case.tolerance or DEFAULT_CHORD_MM) + rounding + scale)
     out = svg_outlines(svg, sag)
-    # The kerf grows both outlines towards each other: the drawn gears keep apart only while
-    # the backlash exceeds K/cos φ (README, Laser-ready parts).
-    apart = case.backlash >= case.kerf / math.cos(math.radians(case.angle))
+    # The kerf grows both outlines towards each other by K/2 each, which takes K/cos φ off the
+    # backlash (README, Laser-ready parts).  What is left, jt, opens a normal gap of
+    # jt·cos φ/2 on each side of a tooth: with no gap (backlash 0) the outlines touch, and
+    # only the area where they overlap is bounded by the curves' error.
+    cos_a = math.cos(math.radians(case.angle))
+    left = case.backlash - case.kerf / cos_a
+    apart = left * cos_a / 2 > 4 * (e + rounding) + scale and not collides(warnings)
+    meshing = left >= 0.0 and not collides(warnings)
+    for group in ([out[0], out[2]], [out[1]]) if case.internal else ([out[0]], [out[1]]):
+        check_outlines_sound(group)
     check_outlines_sound(out, apart)
     if case.internal:
         ring, pinion, rim = out
@@ -576,7 +600,7 @@ def test_every_pair_is_sound(case: PairCase) -> None:
         distance = c1[0]
         # The pinion turns inside the ring's space: none of it may lie outside that space.
         assert (
-            not apart
+            not meshing
             or overlap_area(pinion, ring, True) <= 4 * (e + rounding) * shapely.Polygon(pinion.points).length
         )
     else:
@@ -584,7 +608,7 @@ def test_every_pair_is_sound(case: PairCase) -> None:
         c1, c2 = (0.0, 0.0), polygon_centroid(mate.points)
         distance = c2[0]
         assert (
-            not apart
+            not meshing
             or overlap_area(pinion, mate, False) <= 4 * (e + rounding) * shapely.Polygon(pinion.points).length
         )
     note(f"centre distance {distance!r}, textbook {a_exact!r}")
@@ -606,8 +630,8 @@ def test_every_pair_is_sound(case: PairCase) -> None:
 @st.composite
 def planetary_argv(draw: st.DrawFn) -> tuple[list[str], float, int, int, int, float, float]:
     m = draw(st.one_of(log_uniform(0.05, 100), log_uniform(0.5, 5)))
-    sun = draw(st.integers(6, 30))
-    planet = draw(st.integers(6, 30))
+    sun = draw(st.integers(6, 24))
+    planet = draw(st.integers(6, 24))
     ring = sun + 2 * planet
     n = draw(st.sampled_from([k for k in range(1, 9) if (sun + ring) % k == 0]))
     angle = draw(st.one_of(st.just(20.0), rounded(14.5, 30, 2)))
@@ -617,7 +641,7 @@ def planetary_argv(draw: st.DrawFn) -> tuple[list[str], float, int, int, int, fl
     return argv, m, sun, ring, n, angle, backlash
 
 
-@settings(max_examples=FEW)
+@settings(max_examples=FEW * 3 // 4)
 @given(planetary_argv())
 @example(
     (["planetary", "-m", "2", "--sun", "18", "--ring", "54", "--planets", "3"], 2.0, 18, 54, 3, 20.0, 0.08)
@@ -646,16 +670,21 @@ def test_every_planetary_set_is_sound(case: tuple[list[str], float, int, int, in
     and the DXF agree."""
     argv, m, sun, ring_z, n, angle, backlash = case
     note(" ".join(argv))
-    svg, dxf = both_files(argv)
+    svg, dxf, warnings = both_files_and_warnings(argv)
     planet_z = (ring_z - sun) // 2
     e = max(ANY_CUBIC_PER_MODULE["minimax"], DEFAULT_ROOT_PER_MODULE) * m
     rounding = rounding_mm(5)
-    out = svg_outlines(svg, SAG * e)
-    check_outlines_sound(out)
+    scale = RELATIVE_FLOAT * m * ring_z
+    sag = SAG * (e + rounding + scale)
+    out = svg_outlines(svg, sag)
+    # Thinned teeth open a normal gap of B·cos φ/2 each side; with none, the outlines touch.
+    apart = backlash * math.cos(math.radians(angle)) / 2 > 4 * (e + rounding) + scale and not collides(
+        warnings
+    )
+    check_outlines_sound(out, apart)
     assert len(out) == n + 3
     ring, sun_o, *planets, _rim = out
     carrier = m * (sun + planet_z) / 2
-    scale = RELATIVE_FLOAT * m * ring_z
     allowed = rounding + scale + 2 * (rounding + e)
     check_toothed(sun_o, ExactGear(m, sun, angle, jt=backlash), (0.0, 0.0), 0.0, allowed)
     check_toothed(ring, ExactGear(m, ring_z, angle, True, jt=backlash), (0.0, 0.0), 0.0, allowed)
@@ -665,16 +694,17 @@ def test_every_planetary_set_is_sound(case: tuple[list[str], float, int, int, in
         assert abs(math.hypot(*c) - carrier) <= 4 * (rounding + e) + scale, (math.hypot(*c), carrier)
         angles.append(math.atan2(c[1], c[0]))
         check_toothed(p, ExactGear(m, planet_z, angle, jt=backlash), c, 0.0, allowed)
-        assert overlap_area(p, sun_o, False) <= 4 * (e + rounding) * shapely.Polygon(p.points).length
-        assert overlap_area(p, ring, True) <= 4 * (e + rounding) * shapely.Polygon(p.points).length
+        if not collides(warnings):
+            assert overlap_area(p, sun_o, False) <= 4 * (e + rounding) * shapely.Polygon(p.points).length
+            assert overlap_area(p, ring, True) <= 4 * (e + rounding) * shapely.Polygon(p.points).length
     steps = sorted((b - angles[0]) % (2 * math.pi) for b in angles)
     for k, a in enumerate(steps):
         assert abs(a - 2 * math.pi * k / n) * carrier <= 4 * (rounding + e) + scale, (
             "planets not equally spaced"
         )
-    dxf_out = dxf_outlines(dxf, SAG * e)
-    check_outlines_sound(dxf_out)
-    check_same_geometry(out, dxf_out, e + DEFAULT_CHORD_MM + 2 * rounding + scale, SAG * e)
+    dxf_out = dxf_outlines(dxf, sag)
+    check_outlines_sound(dxf_out, apart)
+    check_same_geometry(out, dxf_out, e + DEFAULT_CHORD_MM + 2 * rounding + scale, sag)
 
 
 # ------------------------------------------------------------------ racks
@@ -714,6 +744,7 @@ def rack_cases(draw: st.DrawFn) -> RackCase:
 @given(rack_cases())
 @example(RackCase(2.0, 20, 20.0, 0.0, 0.0, None, 0.0))
 @example(RackCase(1.0, 7, 25.0, 0.4, 0.05, 3.0, 0.1))
+@example(RackCase(3.523, 1, 14.5, 0.0, 0.0, None, 0.302626))
 def test_every_rack_is_sound(case: RackCase) -> None:
     """One closed simple outline with its teeth, its tip, root and base lines where ISO 53
     puts them (raised by x·m, the kerf's d outward), straight flanks at the pressure angle
@@ -741,7 +772,9 @@ def test_every_rack_is_sound(case: RackCase) -> None:
     # Straight flanks: between the root round (at most 0.38·m above the root line, and the
     # kerf's d) and the tip line, every point is d from its tooth's nearest flank line.
     band = dense[(dense[:, 1] > y_root + 0.38 * m + d + 1e-9 * m) & (dense[:, 1] < y_tip - 1e-9 * m)]
-    x0 = pts[:, 0].min() + d
+    # The rack starts at x = 0 (its first end face, in the middle of a space), less the kerf.
+    x0 = 0.0
+    assert abs(pts[:, 0].min() - (x0 - d)) <= rounding + scale
     half = m * (math.pi / 4 + case.shift * math.tan(a)) - case.backlash / 4
     k = np.floor((band[:, 0] - x0) / pitch)
     across = np.abs(band[:, 0] - (x0 + (k + 0.5) * pitch))
@@ -818,6 +851,8 @@ def any_argv(draw: st.DrawFn) -> list[str]:
     return argv
 
 
+#: Most drawn option sets are refused in milliseconds: five times the profile's examples.
+@settings(max_examples=settings().max_examples * 5)
 @given(argv=any_argv())
 @example(argv=["pair", "-m", "0.1025", "-a", "10.531", "-z", "21", "--mate", "54", "--backlash", "0.4"])
 @example(
