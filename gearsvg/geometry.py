@@ -14,7 +14,7 @@ import math
 from collections.abc import Callable, Iterable, Iterator, Sequence
 from itertools import repeat
 from operator import itemgetter
-from typing import Any, NamedTuple, Union
+from typing import Any, NamedTuple, Union, overload
 
 __all__ = [
     "STITCH_TOLERANCE",
@@ -28,6 +28,7 @@ __all__ = [
     "MarkLine",
     "MarkText",
     "Part",
+    "Pattern",
     "Segment",
     "Vec",
     "cross",
@@ -255,10 +256,130 @@ def translate(seg: Segment, dx: float, dy: float) -> Segment:
     return seg.mapped(lambda p: Vec(p.x + dx, p.y + dy))
 
 
+class Pattern(Sequence[Segment]):
+    """The segments of ``copies`` copies of a chained period, copy k turned by k·``pitch``.
+
+    A sequence equal to the tuple of its segments, made when first asked for.  Writers that
+    know it read each copy's turned points (:meth:`turned_xy`) instead, without making the
+    segments: a 10000-tooth gear is then 28 segments and 10000 rotations, not 280000 objects.
+
+    Copy k's points are turned as :func:`rotation` turns them, (x·c − y·s, x·s + y·c) with
+    c, s = cos, sin of k·pitch, and each segment ends where the next begins (copy ``copies``
+    is copy 0: the chain closes exactly).
+    """
+
+    __slots__ = ("_builders", "_consts", "_points", "_segments", "_xs", "_ys", "copies", "period", "pitch")
+
+    def __init__(self, period: tuple[Segment, ...], copies: int, pitch: float) -> None:
+        self.period, self.copies, self.pitch = period, copies, pitch
+        # Per segment, the points that turn with it: its start, and a cubic's inner control
+        # points or an arc's centre.  Its end is the next segment's start: in a copy's list
+        # of points, after which come the next copy's first point and the arcs' radii and
+        # sweeps.  Each segment is then picked from that list by one itemgetter.
+        points: list[Vec] = []
+        starts: list[int] = []
+        for seg in period:
+            starts.append(len(points))
+            if isinstance(seg, Cubic):
+                points += (seg.p0, seg.p1, seg.p2)
+            elif isinstance(seg, Arc):
+                points += (seg.start, seg.center)
+            else:
+                points.append(seg.start)
+        after = len(points)
+        consts: list[float] = []
+        builders: list[tuple[type, Callable[[list[Any]], tuple[Any, ...]]]] = []
+        for i, seg in enumerate(period):
+            j = starts[i]
+            end = starts[i + 1] if i + 1 < len(period) else after
+            if isinstance(seg, Cubic):
+                builders.append((Cubic, itemgetter(j, j + 1, j + 2, end)))
+            elif isinstance(seg, Arc):
+                r = after + 1 + len(consts)
+                consts += (seg.radius, seg.sweep)
+                builders.append((Arc, itemgetter(j, end, j + 1, r, r + 1)))
+            else:
+                builders.append((Line, itemgetter(j, end)))
+        self._points, self._consts, self._builders = points, consts, builders
+        self._xs = [p.x for p in points]
+        self._ys = [p.y for p in points]
+        self._segments: tuple[Segment, ...] | None = None
+
+    def point_roles(self) -> list[tuple[int, str]]:
+        """For each of a copy's points, (index of its segment, "start", "control" or "centre")."""
+        roles: list[tuple[int, str]] = []
+        for i, seg in enumerate(self.period):
+            roles.append((i, "start"))
+            if isinstance(seg, Cubic):
+                roles += ((i, "control"), (i, "control"))
+            elif isinstance(seg, Arc):
+                roles.append((i, "centre"))
+        return roles
+
+    def turned_xy(self, k: int) -> tuple[list[float], list[float]]:
+        """x and y of copy k's points (see :meth:`point_roles`), as :func:`rotation` turns them."""
+        if k in (0, self.copies):
+            return self._xs, self._ys
+        c, s = math.cos(k * self.pitch), math.sin(k * self.pitch)
+        pairs = list(zip(self._xs, self._ys, strict=True))
+        return [x * c - y * s for x, y in pairs], [x * s + y * c for x, y in pairs]
+
+    def segments(self) -> tuple[Segment, ...]:
+        """Every copy's segments, chained, as a tuple (made once)."""
+        if self._segments is None:
+            new = tuple.__new__  # Vec(x, y) etc. without the NamedTuple constructor's Python frame
+            vecs = repeat(Vec)
+            consts = self._consts
+            builders = self._builders
+            out: list[Segment] = []
+            pts = self._points
+            for k in range(self.copies):
+                if k + 1 == self.copies:
+                    following = self._points
+                else:
+                    tx, ty = self.turned_xy(k + 1)
+                    following = list(map(new, vecs, zip(tx, ty, strict=True)))
+                ext = [*pts, following[0], *consts]
+                out += [new(cls, pick(ext)) for cls, pick in builders]
+                pts = following
+            self._segments = tuple(out)
+        return self._segments
+
+    def __len__(self) -> int:
+        return len(self.period) * self.copies
+
+    @overload
+    def __getitem__(self, i: int) -> Segment: ...
+
+    @overload
+    def __getitem__(self, i: slice) -> tuple[Segment, ...]: ...
+
+    def __getitem__(self, i: int | slice) -> Segment | tuple[Segment, ...]:
+        return self.segments()[i]
+
+    def __iter__(self) -> Iterator[Segment]:
+        return iter(self.segments())
+
+    def __reversed__(self) -> Iterator[Segment]:
+        return reversed(self.segments())
+
+    def __eq__(self, other: object) -> bool:
+        if isinstance(other, Pattern):
+            other = other.segments()
+        return self.segments() == other
+
+    def __hash__(self) -> int:
+        return hash(self.segments())
+
+    def __repr__(self) -> str:
+        return f"Pattern({self.copies} copies of {len(self.period)} segments, pitch {self.pitch!r})"
+
+
 class Contour(NamedTuple):
     """A closed chain of segments on a layer (``CUT`` unless said otherwise)."""
 
-    segments: tuple[Segment, ...]
+    #: A tuple, or a :class:`Pattern` (which equals the tuple of its segments).
+    segments: Sequence[Segment]
     layer: str = "CUT"
 
     @staticmethod
@@ -289,8 +410,7 @@ class Contour(NamedTuple):
         """``count`` copies of ``period``, copy k turned by k·``pitch`` about the origin, chained.
 
         Bit for bit ``Contour.closed`` of ``period`` followed by ``s.mapped(rotation(k·pitch))``
-        for each copy k ≥ 1, made without the intermediate segments: each copy's points are
-        turned as :func:`rotation` turns them, and each segment ends where the next begins.
+        for each copy k ≥ 1; its segments are a :class:`Pattern`, made when first asked for.
         Turning keeps distances, so the joints are checked on the first copy only (within it,
         and into the second).
         """
@@ -305,56 +425,7 @@ class Contour(NamedTuple):
             gap = (seg.end - nxt).norm()
             if gap > tolerance:
                 raise ValueError(f"contour pieces {i} and {i + 1} are {gap:.3g} mm apart")
-        new = tuple.__new__  # Vec(x, y) etc. without the NamedTuple constructor's Python frame
-        # Per segment, the points that turn with it: its start, and a cubic's inner control
-        # points or an arc's centre.  Its end is the next segment's start: in a copy's list
-        # of points, after which come the next copy's first point and the arcs' radii and
-        # sweeps.  Each segment is then picked from that list by one itemgetter.
-        points: list[Vec] = []
-        starts: list[int] = []
-        for seg in segs:
-            starts.append(len(points))
-            if isinstance(seg, Cubic):
-                points += (seg.p0, seg.p1, seg.p2)
-            elif isinstance(seg, Arc):
-                points += (seg.start, seg.center)
-            else:
-                points.append(seg.start)
-        after = len(points)
-        consts: list[float] = []
-        builders: list[tuple[type, Callable[[list[Any]], tuple[Any, ...]]]] = []
-        for i, seg in enumerate(segs):
-            j = starts[i]
-            end = starts[i + 1] if i + 1 < len(segs) else after
-            if isinstance(seg, Cubic):
-                builders.append((Cubic, itemgetter(j, j + 1, j + 2, end)))
-            elif isinstance(seg, Arc):
-                r = after + 1 + len(consts)
-                consts += (seg.radius, seg.sweep)
-                builders.append((Arc, itemgetter(j, end, j + 1, r, r + 1)))
-            else:
-                builders.append((Line, itemgetter(j, end)))
-        xs = [p.x for p in points]
-        ys = [p.y for p in points]
-        vecs = repeat(Vec)
-
-        def turned(k: int) -> list[Vec]:
-            if k in (0, count):
-                return points
-            c, s = math.cos(k * pitch), math.sin(k * pitch)
-            # Vec(p.x·c − p.y·s, p.x·s + p.y·c), as rotation() computes it, made in bulk.
-            turned_x = [x * c - y * s for x, y in zip(xs, ys, strict=True)]
-            turned_y = [x * s + y * c for x, y in zip(xs, ys, strict=True)]
-            return list(map(new, vecs, zip(turned_x, turned_y, strict=True)))
-
-        out: list[Segment] = []
-        pts = points
-        for k in range(count):
-            following = turned(k + 1)
-            ext = [*pts, following[0], *consts]
-            out += [new(cls, pick(ext)) for cls, pick in builders]
-            pts = following
-        return Contour(tuple(out), layer)
+        return Contour(Pattern(tuple(segs), count, pitch), layer)
 
     def mapped(self, f: PointMap, flips: bool = False) -> Contour:
         return Contour(tuple(s.mapped(f, flips) for s in self.segments), self.layer)
@@ -463,15 +534,22 @@ class Drawing(NamedTuple):
         # The extent points of every segment, in order: a cubic's or a line's own points are
         # the segment itself (a tuple of Vecs), so they are taken in bulk.
         points: list[Vec] = []
+        more_x: list[float] = []
+        more_y: list[float] = []
         for c in self.contours:
+            if isinstance(c.segments, Pattern):
+                px, py = _pattern_extent_xy(c.segments)
+                more_x += px
+                more_y += py
+                continue
             for seg in c.segments:
                 kind = type(seg)
                 if kind is Cubic or kind is Line:
                     points += seg  # type: ignore[arg-type]
                 else:
                     points += _extent_points(seg)
-        xs: list[float] = [p[0] for p in points]
-        ys: list[float] = [p[1] for p in points]
+        xs: list[float] = [p[0] for p in points] + more_x
+        ys: list[float] = [p[1] for p in points] + more_y
         for mk in self.marks:
             if isinstance(mk, MarkLine):
                 xs += [mk.start.x, mk.end.x]
@@ -483,6 +561,72 @@ class Drawing(NamedTuple):
                 xs.append(mk.position.x)
                 ys.append(mk.position.y)
         return min(xs), min(ys), max(xs), max(ys)
+
+
+#: Relative margin by which a point must fall short of the pattern's guaranteed extent to be
+#: passed over by :func:`_pattern_extent_xy`: far above the few ulps of rounding in a turned
+#: point or in its radius.
+PATTERN_EXTENT_MARGIN = 1e-9
+
+
+def _pattern_extent_xy(pattern: Pattern) -> tuple[list[float], list[float]]:
+    """x and y of the extent points of a pattern's segments that can be its extremes.
+
+    The same values as :func:`_extent_points` of its segments (every start, which is also a
+    segment's end; a cubic's inner control points; an arc's quadrant points), less those
+    that cannot decide the bounds.  With R the largest radius of a point, some copy of that
+    point lies within half a pitch of each axis direction, so each extreme is at least
+    L = R·cos(pitch/2) from the centre; a point nearer the centre than L (an arc, whose
+    points are no farther than |centre| + radius) can be passed over.  Of the rest, each
+    copy's points are turned as :meth:`Pattern.turned_xy` turns them, and an arc's quadrant
+    points come from the arc as its copy turns it, where it reaches an axis.
+    """
+    period, pitch = pattern.period, pattern.pitch
+    roles = pattern.point_roles()
+    xs0, ys0 = pattern.turned_xy(0)
+    vertices = [n for n, (_, role) in enumerate(roles) if role != "centre"]
+    radius_of = {n: math.hypot(xs0[n], ys0[n]) for n in vertices}
+    reach = max(radius_of.values())
+    half = min(abs(pitch), math.pi) / 2.0
+    least = reach * math.cos(half) * (1.0 - PATTERN_EXTENT_MARGIN)
+    near = [n for n in vertices if radius_of[n] >= least]
+    first = {i: n for n, (i, role) in enumerate(roles) if role == "start"}
+    # (start, centre and end point indices, end None for the next copy's first point; radius,
+    # sweep, start angle in copy 0) of each arc that can reach beyond ``least``.
+    arcs: list[tuple[int, int, int | None, float, float, float]] = []
+    for i, seg in enumerate(period):
+        if isinstance(seg, Arc) and seg.center.norm() + seg.radius >= least:
+            end = first[i + 1] if i + 1 < len(period) else None
+            arcs.append((first[i], first[i] + 1, end, seg.radius, seg.sweep, seg.start_angle))
+    quarter = math.pi / 2.0
+    copies = pattern.copies
+
+    def turned(n: int, k: int) -> Vec:
+        if k in (0, copies):
+            return Vec(xs0[n], ys0[n])
+        c, s = math.cos(k * pitch), math.sin(k * pitch)
+        return Vec(xs0[n] * c - ys0[n] * s, xs0[n] * s + ys0[n] * c)
+
+    xs: list[float] = []
+    ys: list[float] = []
+    for k in range(copies):
+        if k == 0:
+            xs += [xs0[n] for n in near]
+            ys += [ys0[n] for n in near]
+        else:
+            c, s = math.cos(k * pitch), math.sin(k * pitch)
+            xs += [xs0[n] * c - ys0[n] * s for n in near]
+            ys += [xs0[n] * s + ys0[n] * c for n in near]
+        for j, m, e, radius, sweep, a0 in arcs:
+            lo = (a0 + k * pitch + min(sweep, 0.0)) / quarter - PATTERN_EXTENT_MARGIN
+            hi = (a0 + k * pitch + max(sweep, 0.0)) / quarter + PATTERN_EXTENT_MARGIN
+            if math.floor(hi) < math.ceil(lo):
+                continue  # it reaches no axis direction: its ends, among the vertices, are its extent
+            stop = turned(0, k + 1) if e is None else turned(e, k)
+            for p in _extent_points(Arc(turned(j, k), stop, turned(m, k), radius, sweep))[2:]:
+                xs.append(p.x)
+                ys.append(p.y)
+    return xs, ys
 
 
 def _extent_points(seg: Segment) -> list[Vec]:

@@ -8,9 +8,10 @@ coordinates themselves (svg_y = −y), which also swaps every arc's sweep direct
 from __future__ import annotations
 
 import math
+from operator import itemgetter
 from typing import Any, NamedTuple
 
-from ..geometry import Arc, Contour, Cubic, Drawing, Line, MarkCircle, MarkLine, MarkText
+from ..geometry import Arc, Contour, Cubic, Drawing, Line, MarkCircle, MarkLine, MarkText, Pattern
 from ..numfmt import DEFAULT_DECIMALS, fmt, fmt_many
 
 __all__ = ["SvgOptions", "marks_group", "path_data", "to_svg"]
@@ -64,6 +65,8 @@ def path_data(contour: Contour, precision: int = DEFAULT_DECIMALS) -> str:
     whole contour are formatted in one run (:func:`~gearsvg.numfmt.fmt_many`) and dropped into
     a template of the commands, which is what makes a 10000-tooth gear quick.
     """
+    if isinstance(contour.segments, Pattern):
+        return _pattern_path_data(contour.segments, precision)
     first = contour.segments[0].start
     done: list[str] = []
     pieces = ["M %s %s"]
@@ -99,6 +102,64 @@ def path_data(contour: Contour, precision: int = DEFAULT_DECIMALS) -> str:
 
 #: Segments formatted at a time by :func:`path_data`.
 PATH_CHUNK = 4096
+
+
+def _pattern_path_data(pattern: Pattern, precision: int) -> str:
+    """:func:`path_data` of a patterned contour, the same text, from each copy's turned points.
+
+    The commands are the period's, once per copy; the numbers are picked from each copy's
+    points (:meth:`Pattern.turned_xy`), y negated, and the next copy's first point, which
+    ends the copy's last segment.  No segment is made.
+    """
+    period = pattern.period
+    pieces: list[str] = []
+    picks: list[int] = []  # into [x0, −y0, x1, −y1, ...] of a copy's points, then the next first
+    j = 0
+    starts = []
+    for seg in period:
+        starts.append(j)
+        j += 3 if type(seg) is Cubic else 2 if type(seg) is Arc else 1
+    after = j
+    for i, seg in enumerate(period):
+        end = starts[i + 1] if i + 1 < len(period) else after
+        if type(seg) is Cubic:
+            pieces.append("C %s %s %s %s %s %s")
+            idx = [starts[i] + 1, starts[i] + 2, end]
+        elif type(seg) is Line:
+            pieces.append("L %s %s")
+            idx = [end]
+        else:
+            assert isinstance(seg, Arc)
+            large = 1 if abs(seg.sweep) > math.pi else 0
+            sweep = 0 if seg.sweep > 0 else 1
+            r = fmt(seg.radius, precision)
+            pieces.append(f"A {r} {r} 0 {large} {sweep} %s %s")
+            idx = [end]
+        for n in idx:
+            picks += (2 * n, 2 * n + 1)
+    pick = itemgetter(*picks)
+    template = " ".join(pieces)
+    per_chunk = max(1, PATH_CHUNK // len(period))
+    nxt = pattern.turned_xy(0)
+    mx, my = fmt_many([nxt[0][0], -nxt[1][0]], precision)
+    chunks = [f"M {mx} {my}"]
+    nums: list[float] = []
+    copies = 0
+    row = [0.0] * (2 * after + 2)
+    for k in range(pattern.copies):
+        tx, ty = nxt
+        nxt = pattern.turned_xy(k + 1)
+        row[0 : 2 * after : 2] = tx
+        row[1 : 2 * after : 2] = [-y for y in ty]
+        row[2 * after] = nxt[0][0]
+        row[2 * after + 1] = -nxt[1][0]
+        nums += pick(row)
+        copies += 1
+        if copies == per_chunk or k + 1 == pattern.copies:
+            chunks.append(" ".join([template] * copies) % tuple(fmt_many(nums, precision)))
+            nums, copies = [], 0
+    chunks.append("Z")
+    return " ".join(chunks)
 
 
 def to_svg(drawing: Drawing, options: SvgOptions | None = None) -> bytes:
