@@ -45,8 +45,9 @@ STARTUP_RATIO = 1.3
 BATCH_MARGINAL_S = 0.005
 BIG_TEETH = 10000
 BIG_SECONDS = 1.0
-#: Growth counts as linear while the time per tooth from 1000 to 10000 teeth is at most
-#: this many times that from 100 to 1000.
+#: Growth counts as linear while the time per tooth from 3000 to 10000 teeth is at most
+#: this many times that from 1000 to 3000.  (From 100 to 1000 teeth the difference is a few
+#: tens of ms, within the noise of a whole process on a busy machine: no ratio of it holds.)
 LINEAR_SLACK = 1.5
 
 
@@ -165,7 +166,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     runs = 1 if args.quick else max(1, args.runs)
     heavy_runs = 1 if args.quick else max(3, runs // 3)
     gears = 3 if args.quick else 100
-    teeth_counts = (10, 30, 100) if args.quick else (10, 100, 1000, BIG_TEETH)
+    teeth_counts = (10, 30, 100) if args.quick else (10, 100, 1000, 3000, BIG_TEETH)
     rows: list[tuple[str, str, str, str, str]] = []
 
     def row(what: str, value: str, reference: str = "", target: str = "", result: str = "") -> None:
@@ -254,13 +255,16 @@ def main(argv: Sequence[str] | None = None) -> int:
                 row(f"`gearsvg gear -m 1 -z {z} -o big.{fmt}`", ms(s[f"{fmt} {z}"]), note, target, result)
             last, before = teeth_counts[-1], teeth_counts[-2]
             if before in per:
-                growth = per[last] / per[before]
+                lo = teeth_counts[-3]
+                # A negative time per tooth is noise: no ratio of it says anything.
+                sound = per[last] > 0 and per[before] > 0
+                growth = per[last] / per[before] if sound else float("nan")
                 row(
-                    f"{fmt.upper()} growth: time per tooth at {last} ÷ at {before}",
-                    f"{growth:.2f}",
+                    f"{fmt.upper()} growth: per tooth from {before} to {last} ÷ from {lo} to {before}",
+                    f"{growth:.2f}" if sound else "noise",
                     "1 is linear",
                     f"≤ {LINEAR_SLACK}",
-                    verdict(growth <= LINEAR_SLACK),
+                    verdict(sound and growth <= LINEAR_SLACK),
                 )
 
         # Peak memory of the largest gear.
