@@ -116,16 +116,19 @@ from gearsvg.writers.svg import to_svg
 from ezdxf.document import Drawing as DxfDocument
 
 T = time.perf_counter
-out = {k: [] for k in ("geometry", "svg", "dxf", "dxf vertices", "ezdxf empty", "write")}
+keys = ("geometry", "arcs", "svg", "dxf", "dxf vertices", "ezdxf empty", "write")
+out = {k: [] for k in keys}
 folder = tempfile.mkdtemp()
 for i in range(int(sys.argv[1])):
-    t0 = T(); d = Drawing.of_parts([gear_part(GearSpec(module_mm=1 + i / 100, teeth=17))]); t1 = T()
-    svg = to_svg(d); t2 = T()
-    dxf = to_dxf(d); t3 = T()
-    polyline_vertices(d.contours[0], DxfOptions()); t4 = T()
-    DxfDocument.new("R2000").write(io.StringIO()); t5 = T()
-    write_atomic(os.path.join(folder, "g.svg"), svg); t6 = T()
-    for k, v in zip(out, (t1 - t0, t2 - t1, t3 - t2, t4 - t3, t5 - t4, t6 - t5)):
+    m = 1 + i / 100
+    t0 = T(); d = Drawing.of_parts([gear_part(GearSpec(module_mm=m, teeth=17))]); t1 = T()
+    a = Drawing.of_parts([gear_part(GearSpec(module_mm=m, teeth=17, curves="arc"))]); t2 = T()
+    svg = to_svg(d); t3 = T()
+    dxf = to_dxf(a); t4 = T()
+    polyline_vertices(a.contours[0], DxfOptions()); t5 = T()
+    DxfDocument.new("R2000").write(io.StringIO()); t6 = T()
+    write_atomic(os.path.join(folder, "g.svg"), svg); t7 = T()
+    for k, v in zip(keys, (t1 - t0, t2 - t1, t3 - t2, t4 - t3, t5 - t4, t6 - t5, t7 - t6)):
         out[k].append(v)
 print(json.dumps({k: statistics.median(v) for k, v in out.items()}))
 """
@@ -226,12 +229,13 @@ def main(argv: Sequence[str] | None = None) -> int:
         if probe.returncode != 0:
             raise SystemExit(f"probe failed:\n{probe.stderr}")
         p = json.loads(probe.stdout)
-        row("  in-process, per gear: geometry (auto root: both roots built)", ms(p["geometry"]))
+        row("  in-process, per gear: SVG's geometry (cubics; auto root: both roots built)", ms(p["geometry"]))
+        row("  in-process, per gear: DXF's geometry, after the SVG's (biarcs)", ms(p["arcs"]))
         row("  in-process, per gear: SVG writer", ms(p["svg"]))
         row(
             "  in-process, per gear: DXF writer",
             ms(p["dxf"]),
-            f"flattening {ms(p['dxf vertices'])}; an empty ezdxf document alone {ms(p['ezdxf empty'])}",
+            f"its vertices {ms(p['dxf vertices'])}; an empty ezdxf document alone {ms(p['ezdxf empty'])}",
         )
         row("  in-process, per file: atomic write (fsync, rename)", ms(p["write"]))
 
