@@ -179,3 +179,13 @@ def test_pattern_bounds_keep_a_nearer_point_that_is_an_extreme() -> None:
     bounds = Drawing((c,), ()).bounds()
     assert bounds == Drawing((Contour(tuple(c.segments)),), ()).bounds()
     assert bounds[0] == pytest.approx(-small, abs=1e-12)
+
+
+def test_a_pattern_of_half_circles_is_written_the_plain_way() -> None:
+    """Two half circles as a pattern (a round bore's shape): the same path data as the tuple."""
+    from gearsvg.writers.svg import path_data
+
+    r = 3.0
+    half = Arc(Vec(r, 0.0), Vec(-r, 0.0), Vec(0.0, 0.0), r, math.pi)
+    c = Contour.patterned([half], 2, math.pi)
+    assert path_data(c) == path_data(Contour(tuple(c.segments)))

@@ -103,6 +103,10 @@ def path_data(contour: Contour, precision: int = DEFAULT_DECIMALS) -> str:
 #: Segments formatted at a time by :func:`path_data`.
 PATH_CHUNK = 4096
 
+#: |sweep − π| below which an arc is written as a half circle (radians; far below any
+#: tooth's arcs, which never sweep half a turn).
+HALF_CIRCLE = 1e-9
+
 
 def _pattern_path_data(pattern: Pattern, precision: int) -> str:
     """:func:`path_data` of a patterned contour, the same text, from each copy's turned points.
@@ -112,6 +116,9 @@ def _pattern_path_data(pattern: Pattern, precision: int) -> str:
     ends the copy's last segment.  No segment is made.
     """
     period = pattern.period
+    if any(type(seg) is Arc and abs(abs(seg.sweep) - math.pi) <= HALF_CIRCLE for seg in period):
+        # A half circle's radius may depend on its rounded ends, copy by copy: the plain way.
+        return path_data(Contour(tuple(pattern), "CUT"), precision)
     pieces: list[str] = []
     picks: list[int] = []  # into [x0, −y0, x1, −y1, ...] of a copy's points, then the next first
     j = 0
