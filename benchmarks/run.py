@@ -45,8 +45,9 @@ STARTUP_RATIO = 1.3
 BATCH_MARGINAL_S = 0.005
 BIG_TEETH = 10000
 BIG_SECONDS = 1.0
-#: Growth counts as linear while the time per tooth from 1000 to 10000 teeth is at most
-#: this many times that from 100 to 1000.
+#: Growth counts as linear while the time per tooth from 3000 to 10000 teeth is at most
+#: this many times that from 1000 to 3000.  (From 100 to 1000 teeth the difference is a few
+#: tens of ms, within the noise of a whole process on a busy machine: no ratio of it holds.)
 LINEAR_SLACK = 1.5
 
 
@@ -115,16 +116,19 @@ from gearsvg.writers.svg import to_svg
 from ezdxf.document import Drawing as DxfDocument
 
 T = time.perf_counter
-out = {k: [] for k in ("geometry", "svg", "dxf", "dxf vertices", "ezdxf empty", "write")}
+keys = ("geometry", "arcs", "svg", "dxf", "dxf vertices", "ezdxf empty", "write")
+out = {k: [] for k in keys}
 folder = tempfile.mkdtemp()
 for i in range(int(sys.argv[1])):
-    t0 = T(); d = Drawing.of_parts([gear_part(GearSpec(module_mm=1 + i / 100, teeth=17))]); t1 = T()
-    svg = to_svg(d); t2 = T()
-    dxf = to_dxf(d); t3 = T()
-    polyline_vertices(d.contours[0], DxfOptions()); t4 = T()
-    DxfDocument.new("R2000").write(io.StringIO()); t5 = T()
-    write_atomic(os.path.join(folder, "g.svg"), svg); t6 = T()
-    for k, v in zip(out, (t1 - t0, t2 - t1, t3 - t2, t4 - t3, t5 - t4, t6 - t5)):
+    m = 1 + i / 100
+    t0 = T(); d = Drawing.of_parts([gear_part(GearSpec(module_mm=m, teeth=17))]); t1 = T()
+    a = Drawing.of_parts([gear_part(GearSpec(module_mm=m, teeth=17, curves="arc"))]); t2 = T()
+    svg = to_svg(d); t3 = T()
+    dxf = to_dxf(a); t4 = T()
+    polyline_vertices(a.contours[0], DxfOptions()); t5 = T()
+    DxfDocument.new("R2000").write(io.StringIO()); t6 = T()
+    write_atomic(os.path.join(folder, "g.svg"), svg); t7 = T()
+    for k, v in zip(keys, (t1 - t0, t2 - t1, t3 - t2, t4 - t3, t5 - t4, t6 - t5, t7 - t6)):
         out[k].append(v)
 print(json.dumps({k: statistics.median(v) for k, v in out.items()}))
 """
@@ -165,7 +169,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     runs = 1 if args.quick else max(1, args.runs)
     heavy_runs = 1 if args.quick else max(3, runs // 3)
     gears = 3 if args.quick else 100
-    teeth_counts = (10, 30, 100) if args.quick else (10, 100, 1000, BIG_TEETH)
+    teeth_counts = (10, 30, 100) if args.quick else (10, 100, 1000, 3000, BIG_TEETH)
     rows: list[tuple[str, str, str, str, str]] = []
 
     def row(what: str, value: str, reference: str = "", target: str = "", result: str = "") -> None:
@@ -225,12 +229,13 @@ def main(argv: Sequence[str] | None = None) -> int:
         if probe.returncode != 0:
             raise SystemExit(f"probe failed:\n{probe.stderr}")
         p = json.loads(probe.stdout)
-        row("  in-process, per gear: geometry (auto root: both roots built)", ms(p["geometry"]))
+        row("  in-process, per gear: SVG's geometry (cubics; auto root: both roots built)", ms(p["geometry"]))
+        row("  in-process, per gear: DXF's geometry, after the SVG's (biarcs)", ms(p["arcs"]))
         row("  in-process, per gear: SVG writer", ms(p["svg"]))
         row(
             "  in-process, per gear: DXF writer",
             ms(p["dxf"]),
-            f"flattening {ms(p['dxf vertices'])}; an empty ezdxf document alone {ms(p['ezdxf empty'])}",
+            f"its vertices {ms(p['dxf vertices'])}; an empty ezdxf document alone {ms(p['ezdxf empty'])}",
         )
         row("  in-process, per file: atomic write (fsync, rename)", ms(p["write"]))
 
@@ -254,13 +259,16 @@ def main(argv: Sequence[str] | None = None) -> int:
                 row(f"`gearsvg gear -m 1 -z {z} -o big.{fmt}`", ms(s[f"{fmt} {z}"]), note, target, result)
             last, before = teeth_counts[-1], teeth_counts[-2]
             if before in per:
-                growth = per[last] / per[before]
+                lo = teeth_counts[-3]
+                # A negative time per tooth is noise: no ratio of it says anything.
+                sound = per[last] > 0 and per[before] > 0
+                growth = per[last] / per[before] if sound else float("nan")
                 row(
-                    f"{fmt.upper()} growth: time per tooth at {last} ÷ at {before}",
-                    f"{growth:.2f}",
+                    f"{fmt.upper()} growth: per tooth from {before} to {last} ÷ from {lo} to {before}",
+                    f"{growth:.2f}" if sound else "noise",
                     "1 is linear",
                     f"≤ {LINEAR_SLACK}",
-                    verdict(growth <= LINEAR_SLACK),
+                    verdict(sound and growth <= LINEAR_SLACK),
                 )
 
         # Peak memory of the largest gear.
