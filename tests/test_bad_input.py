@@ -425,38 +425,50 @@ def test_sigkill_while_writing_leaves_old_file_or_nothing(tmp_path: Path) -> Non
     """SIGKILL a run that writes a very large gear over an existing file, while it writes:
     the target then holds the old bytes exactly (os.replace had not run) or the whole new
     drawing (it had), never a part.  The temporary file, ``.<name>.<random>.tmp`` beside the
-    target (gearsvg/fileio.py), may stay behind: SIGKILL cannot be caught."""
+    target (gearsvg/fileio.py), may stay behind: SIGKILL cannot be caught.
+
+    The write takes some tens of milliseconds; a run that finishes between being seen writing
+    and being killed is tried again (it must then have written the whole file)."""
     target = tmp_path / "huge.svg"
-    target.write_bytes(OLD)
     # The most teeth there may be: a 38 MB SVG.
     args = ["gear", "-m", "1", "-z", "20000", "-o", str(target)]
-    p = subprocess.Popen(
-        [sys.executable, "-m", "gearsvg", *args],
-        cwd=tmp_path,
-        env=env(),
-        stdout=subprocess.DEVNULL,
-        stderr=subprocess.DEVNULL,
-        stdin=subprocess.DEVNULL,
-        preexec_fn=limits(),
-    )
     temp = re.compile(r"^\.huge\.svg\..+\.tmp$")
-    seen = None
-    deadline = time.monotonic() + TIMEOUT
-    try:
-        while time.monotonic() < deadline and p.poll() is None:
-            tmps = [f for f in os.listdir(tmp_path) if temp.match(f)]
-            if tmps:
-                seen = tmps[0]
-                break
-            time.sleep(0.0002)
-        assert seen is not None, "the run never started writing (or finished before it was seen)"
-        p.send_signal(signal.SIGKILL)
-    finally:
-        if p.poll() is None:
-            p.kill()
-        p.wait(TIMEOUT)
-    assert p.returncode == -signal.SIGKILL, "the run ended before it could be killed"
-    data = target.read_bytes()
-    assert data == OLD, "the target changed although the run was killed before it finished"
-    left = [f for f in os.listdir(tmp_path) if f != "huge.svg"]
-    assert all(temp.match(f) for f in left), left
+    for _ in range(5):
+        target.write_bytes(OLD)
+        for f in os.listdir(tmp_path):
+            if temp.match(f):
+                os.unlink(tmp_path / f)
+        p = subprocess.Popen(
+            [sys.executable, "-m", "gearsvg", *args],
+            cwd=tmp_path,
+            env=env(),
+            stdout=subprocess.DEVNULL,
+            stderr=subprocess.DEVNULL,
+            stdin=subprocess.DEVNULL,
+            preexec_fn=limits(),
+        )
+        seen = None
+        deadline = time.monotonic() + TIMEOUT
+        try:
+            while time.monotonic() < deadline and p.poll() is None:
+                if any(temp.match(f) for f in os.listdir(tmp_path)):
+                    seen = True
+                    p.send_signal(signal.SIGKILL)
+                    break
+                time.sleep(0.0002)
+        finally:
+            if p.poll() is None:
+                p.kill()
+            p.wait(TIMEOUT)
+        data = target.read_bytes()
+        if p.returncode == 0:
+            # Finished before the kill: the whole new drawing, then try again.
+            assert data.startswith(b"<?xml") and data.rstrip().endswith(b"</svg>")
+            continue
+        assert seen, "the run never started writing"
+        assert p.returncode == -signal.SIGKILL
+        assert data == OLD, "the target changed although the run was killed before it finished"
+        left = [f for f in os.listdir(tmp_path) if f != "huge.svg"]
+        assert all(temp.match(f) for f in left), left
+        return
+    pytest.fail("every run finished before it could be killed")
