@@ -268,7 +268,19 @@ class Pattern(Sequence[Segment]):
     is copy 0: the chain closes exactly).
     """
 
-    __slots__ = ("_builders", "_consts", "_points", "_segments", "_xs", "_ys", "copies", "period", "pitch")
+    __slots__ = (
+        "_builders",
+        "_consts",
+        "_neg_ys",
+        "_pairs",
+        "_points",
+        "_segments",
+        "_xs",
+        "_ys",
+        "copies",
+        "period",
+        "pitch",
+    )
 
     def __init__(self, period: tuple[Segment, ...], copies: int, pitch: float) -> None:
         self.period, self.copies, self.pitch = period, copies, pitch
@@ -303,6 +315,8 @@ class Pattern(Sequence[Segment]):
         self._points, self._consts, self._builders = points, consts, builders
         self._xs = [p.x for p in points]
         self._ys = [p.y for p in points]
+        self._neg_ys = [-y for y in self._ys]
+        self._pairs = list(zip(self._xs, self._ys, strict=True))
         self._segments: tuple[Segment, ...] | None = None
 
     def point_roles(self) -> list[tuple[int, str]]:
@@ -316,12 +330,15 @@ class Pattern(Sequence[Segment]):
                 roles.append((i, "centre"))
         return roles
 
-    def turned_xy(self, k: int) -> tuple[list[float], list[float]]:
-        """x and y of copy k's points (see :meth:`point_roles`), as :func:`rotation` turns them."""
+    def turned_xy(self, k: int, flip_y: bool = False) -> tuple[list[float], list[float]]:
+        """x and y of copy k's points (see :meth:`point_roles`), as :func:`rotation` turns them;
+        with ``flip_y``, x and −y (an SVG's y-down coordinates; negation is exact)."""
         if k in (0, self.copies):
-            return self._xs, self._ys
+            return self._xs, (self._neg_ys if flip_y else self._ys)
         c, s = math.cos(k * self.pitch), math.sin(k * self.pitch)
-        pairs = list(zip(self._xs, self._ys, strict=True))
+        pairs = self._pairs
+        if flip_y:
+            return [x * c - y * s for x, y in pairs], [-(x * s + y * c) for x, y in pairs]
         return [x * c - y * s for x, y in pairs], [x * s + y * c for x, y in pairs]
 
     def segments(self) -> tuple[Segment, ...]:

@@ -177,19 +177,19 @@ def _pattern_path_data(pattern: Pattern, precision: int) -> str:
     pick = itemgetter(*picks)
     template = " ".join(pieces)
     per_chunk = max(1, PATH_CHUNK // len(period))
-    nxt = pattern.turned_xy(0)
-    mx, my = fmt_many([nxt[0][0], -nxt[1][0]], precision)
+    nxt = pattern.turned_xy(0, flip_y=True)
+    mx, my = fmt_many([nxt[0][0], nxt[1][0]], precision)
     chunks = [f"M {mx} {my}"]
     nums: list[float] = []
     copies = 0
     row = [0.0] * (2 * after + 2)
     for k in range(pattern.copies):
         tx, ty = nxt
-        nxt = pattern.turned_xy(k + 1)
+        nxt = pattern.turned_xy(k + 1, flip_y=True)
         row[0 : 2 * after : 2] = tx
-        row[1 : 2 * after : 2] = [-y for y in ty]
+        row[1 : 2 * after : 2] = ty
         row[2 * after] = nxt[0][0]
-        row[2 * after + 1] = -nxt[1][0]
+        row[2 * after + 1] = nxt[1][0]
         nums += pick(row)
         copies += 1
         if copies == per_chunk or k + 1 == pattern.copies:
