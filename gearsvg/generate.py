@@ -150,12 +150,6 @@ def envelope(rack: Rack, phi: float, d: float = 0.0) -> Vec:
     return Vec(t.x - k * ux, t.y - k * uy)
 
 
-def _derivative(rack: Rack, phi: float, d: float, span: float) -> Vec:
-    h = 1e-6 * span
-    a, b = envelope(rack, phi - h, d), envelope(rack, phi + h, d)
-    return Vec((b.x - a.x) / (2 * h), (b.y - a.y) / (2 * h))
-
-
 Point = tuple[float, float]
 
 
@@ -164,9 +158,9 @@ def _envelope_functions(
 ) -> tuple[Callable[[float], Point], Callable[[float], Point]]:
     """Fast (f, f′) of E(φ) offset by d, as (x, y) pairs, for :func:`fit_curve`.
 
-    The same floating-point operations, in the same order, as :func:`envelope` and
-    :func:`_derivative`, so the fitted cubics are bit for bit the same; only the Vec objects
-    and calls in between are gone.
+    f is :func:`envelope`, with the same floating-point operations in the same order (only
+    the Vec objects and calls in between are gone), and f′ its central difference,
+    (f(φ + h) − f(φ − h)) / 2h with h = 10⁻⁶ of the fillet's span of φ.
     """
     cos, sin, hypot = math.cos, math.sin, math.hypot
     r, hc, rho_d = rack.r, rack.h_c, rack.rho - d

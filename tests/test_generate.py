@@ -362,3 +362,20 @@ def test_pair_rack_cli() -> None:
     assert r.exit_code == 0, r.stderr
     assert r.stdout_bytes.count(b"LWPOLYLINE") == 2
     _ = rack_pair_parts
+
+
+@pytest.mark.parametrize("d", [0.0, 0.075], ids=["no-kerf", "kerf"])
+def test_fast_envelope_functions_are_envelope_bit_for_bit(d: float) -> None:
+    """The Hermite root fit's float-only f is envelope() to the last bit, and its f′ the
+    central difference of it, so the fast fit draws the same cubics."""
+    from gearsvg.generate import _envelope_functions, envelope, rack_for
+
+    rack = rack_for(2.0, 13, math.radians(20), 0.1, 0.0, 1.25, 0.38)
+    span = 0.4
+    f, df = _envelope_functions(rack, d, span)
+    h = 1e-6 * span
+    for k in range(21):
+        phi = -0.3 + 0.03 * k
+        assert f(phi) == tuple(envelope(rack, phi, d))
+        a, b = envelope(rack, phi - h, d), envelope(rack, phi + h, d)
+        assert df(phi) == ((b.x - a.x) / (2 * h), (b.y - a.y) / (2 * h))
