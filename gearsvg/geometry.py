@@ -280,6 +280,7 @@ class Pattern(Sequence[Segment]):
         "copies",
         "period",
         "pitch",
+        "starts",
     )
 
     def __init__(self, period: tuple[Segment, ...], copies: int, pitch: float) -> None:
@@ -313,30 +314,29 @@ class Pattern(Sequence[Segment]):
             else:
                 builders.append((Line, itemgetter(j, end)))
         self._points, self._consts, self._builders = points, consts, builders
+        #: Where each segment's start is among a copy's points (an arc's centre follows it, a
+        #: cubic's inner control points too); the last segment ends at the next copy's first.
+        self.starts = tuple(starts)
         self._xs = [p.x for p in points]
         self._ys = [p.y for p in points]
         self._neg_ys = [-y for y in self._ys]
         self._pairs = list(zip(self._xs, self._ys, strict=True))
         self._segments: tuple[Segment, ...] | None = None
 
-    def point_roles(self) -> list[tuple[int, str]]:
-        """For each of a copy's points, (index of its segment, "start", "control" or "centre")."""
-        roles: list[tuple[int, str]] = []
-        for i, seg in enumerate(self.period):
-            roles.append((i, "start"))
-            if isinstance(seg, Cubic):
-                roles += ((i, "control"), (i, "control"))
-            elif isinstance(seg, Arc):
-                roles.append((i, "centre"))
-        return roles
-
-    def turned_xy(self, k: int, flip_y: bool = False) -> tuple[list[float], list[float]]:
-        """x and y of copy k's points (see :meth:`point_roles`), as :func:`rotation` turns them;
-        with ``flip_y``, x and −y (an SVG's y-down coordinates; negation is exact)."""
+    def turned_xy(
+        self, k: int, flip_y: bool = False, only: Sequence[int] | None = None
+    ) -> tuple[list[float], list[float]]:
+        """x and y of copy k's points (each segment's start, then a cubic's inner control points
+        or an arc's centre: see :attr:`starts`), as :func:`rotation` turns them; with ``flip_y``,
+        x and −y (an SVG's y-down coordinates; negation is exact); with ``only``, just those
+        points, in that order."""
         if k in (0, self.copies):
-            return self._xs, (self._neg_ys if flip_y else self._ys)
+            xs, ys = self._xs, (self._neg_ys if flip_y else self._ys)
+            if only is None:
+                return xs, ys
+            return [xs[n] for n in only], [ys[n] for n in only]
         c, s = math.cos(k * self.pitch), math.sin(k * self.pitch)
-        pairs = self._pairs
+        pairs = self._pairs if only is None else [self._pairs[n] for n in only]
         if flip_y:
             return [x * c - y * s for x, y in pairs], [-(x * s + y * c) for x, y in pairs]
         return [x * c - y * s for x, y in pairs], [x * s + y * c for x, y in pairs]
@@ -598,49 +598,37 @@ def _pattern_extent_xy(pattern: Pattern) -> tuple[list[float], list[float]]:
     copy's points are turned as :meth:`Pattern.turned_xy` turns them, and an arc's quadrant
     points come from the arc as its copy turns it, where it reaches an axis.
     """
-    period, pitch = pattern.period, pattern.pitch
-    roles = pattern.point_roles()
+    period, pitch, starts = pattern.period, pattern.pitch, pattern.starts
     xs0, ys0 = pattern.turned_xy(0)
-    vertices = [n for n, (_, role) in enumerate(roles) if role != "centre"]
-    radius_of = {n: math.hypot(xs0[n], ys0[n]) for n in vertices}
+    centres = {starts[i] + 1 for i, seg in enumerate(period) if isinstance(seg, Arc)}
+    radius_of = {n: math.hypot(xs0[n], ys0[n]) for n in range(len(xs0)) if n not in centres}
     reach = max(radius_of.values())
     half = min(abs(pitch), math.pi) / 2.0
     least = reach * math.cos(half) * (1.0 - PATTERN_EXTENT_MARGIN)
-    near = [n for n in vertices if radius_of[n] >= least]
-    first = {i: n for n, (i, role) in enumerate(roles) if role == "start"}
+    near = [n for n, r in radius_of.items() if r >= least]
     # (start, centre and end point indices, end None for the next copy's first point; radius,
     # sweep, start angle in copy 0) of each arc that can reach beyond ``least``.
     arcs: list[tuple[int, int, int | None, float, float, float]] = []
     for i, seg in enumerate(period):
         if isinstance(seg, Arc) and seg.center.norm() + seg.radius >= least:
-            end = first[i + 1] if i + 1 < len(period) else None
-            arcs.append((first[i], first[i] + 1, end, seg.radius, seg.sweep, seg.start_angle))
+            end = starts[i + 1] if i + 1 < len(period) else None
+            arcs.append((starts[i], starts[i] + 1, end, seg.radius, seg.sweep, seg.start_angle))
     quarter = math.pi / 2.0
-    copies = pattern.copies
-
-    def turned(n: int, k: int) -> Vec:
-        if k in (0, copies):
-            return Vec(xs0[n], ys0[n])
-        c, s = math.cos(k * pitch), math.sin(k * pitch)
-        return Vec(xs0[n] * c - ys0[n] * s, xs0[n] * s + ys0[n] * c)
-
     xs: list[float] = []
     ys: list[float] = []
-    for k in range(copies):
-        if k == 0:
-            xs += [xs0[n] for n in near]
-            ys += [ys0[n] for n in near]
-        else:
-            c, s = math.cos(k * pitch), math.sin(k * pitch)
-            xs += [xs0[n] * c - ys0[n] * s for n in near]
-            ys += [xs0[n] * s + ys0[n] * c for n in near]
+    for k in range(pattern.copies):
+        tx, ty = pattern.turned_xy(k, only=near)
+        xs += tx
+        ys += ty
         for j, m, e, radius, sweep, a0 in arcs:
             lo = (a0 + k * pitch + min(sweep, 0.0)) / quarter - PATTERN_EXTENT_MARGIN
             hi = (a0 + k * pitch + max(sweep, 0.0)) / quarter + PATTERN_EXTENT_MARGIN
             if math.floor(hi) < math.ceil(lo):
                 continue  # it reaches no axis direction: its ends, among the vertices, are its extent
-            stop = turned(0, k + 1) if e is None else turned(e, k)
-            for p in _extent_points(Arc(turned(j, k), stop, turned(m, k), radius, sweep))[2:]:
+            (sx, cx), (sy, cy) = pattern.turned_xy(k, only=(j, m))
+            ex, ey = pattern.turned_xy(k + 1, only=(0,)) if e is None else pattern.turned_xy(k, only=(e,))
+            arc = Arc(Vec(sx, sy), Vec(ex[0], ey[0]), Vec(cx, cy), radius, sweep)
+            for p in _extent_points(arc)[2:]:
                 xs.append(p.x)
                 ys.append(p.y)
     return xs, ys

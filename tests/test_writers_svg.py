@@ -160,19 +160,11 @@ def test_path_data_is_the_plain_formatting(spec: GearSpec, kerf: float, precisio
 def test_path_data_spliced_in_is_what_svgwrite_writes(spec: GearSpec) -> None:
     """to_svg puts each path's data in after svgwrite has serialised the document; the bytes
     are those of svgwrite writing the data itself, which only holds characters XML leaves be."""
-    import svgwrite
-
-    from gearsvg.writers.svg import document_size, marks_group, page_box, path_data
+    from gearsvg.writers.svg import marks_group, page_document, path_data, xml_bytes
 
     drawing = gear_drawing(spec, marks=True)
     options = SvgOptions()
-    x, y, w, h = page_box(drawing, options)
-    dwg = svgwrite.Drawing(
-        size=document_size(w, h, options.units),
-        viewBox=f"{fmt(x, 3)} {fmt(-(y + h), 3)} {fmt(w, 3)} {fmt(h, 3)}",
-        debug=False,
-        profile="full",
-    )
+    dwg = page_document(drawing, options)
     sw = fmt(options.stroke_width_mm, 4)
     for i, contour in enumerate(drawing.contours):
         d = path_data(contour, options.precision)
@@ -180,5 +172,4 @@ def test_path_data_spliced_in_is_what_svgwrite_writes(spec: GearSpec) -> None:
         dwg.add(dwg.path(d=d, id=f"cut{i}", fill="none", stroke=options.stroke, stroke_width=sw))
     if drawing.marks:
         dwg.add(marks_group(dwg, drawing, options, sw))
-    expected = ('<?xml version="1.0" encoding="utf-8" ?>\n' + dwg.tostring() + "\n").encode("utf-8")
-    assert to_svg(drawing, options) == expected
+    assert to_svg(drawing, options) == xml_bytes(dwg.tostring())

@@ -13,7 +13,7 @@ from typing import Any
 from ..geometry import Contour, Drawing, Mark
 from ..layout import Motion
 from ..numfmt import fmt
-from .svg import SvgOptions, document_size, marks_group, page_box, path_data
+from .svg import PathSlots, SvgOptions, marks_group, page_document, path_data
 
 __all__ = ["to_animated_svg"]
 
@@ -37,22 +37,15 @@ def _all_marks(spinners: tuple[Motion, ...]) -> list[Mark]:
 def to_animated_svg(spinners: tuple[Motion, ...], options: SvgOptions) -> bytes:
     """An SVG in which each part turns at its own rate, its marks with it, sized like the still
     drawing."""
-    import svgwrite
-
     still = Drawing(tuple(_all_contours(spinners)), tuple(_all_marks(spinners)))
-    x, y, w, h = page_box(still, options)
-    dwg = svgwrite.Drawing(
-        size=document_size(w, h, options.units),
-        viewBox=f"{fmt(x, 3)} {fmt(-(y + h), 3)} {fmt(w, 3)} {fmt(h, 3)}",
-        debug=False,
-        profile="full",
-    )
+    dwg = page_document(still, options)
     sw = fmt(options.stroke_width_mm, 4)
+    paths = PathSlots()
 
     def group(s: Motion) -> Any:
         g = dwg.g(id=s.name, fill="none", stroke=options.stroke, stroke_width=sw)
         for i, c in enumerate(s.contours):
-            g.add(dwg.path(d=path_data(c, options.precision), id=f"{s.name}-cut{i}"))
+            g.add(dwg.path(d=paths.slot(path_data(c, options.precision)), id=f"{s.name}-cut{i}"))
         for child in s.children:
             g.add(group(child))
         if s.marks:
@@ -74,5 +67,4 @@ def to_animated_svg(spinners: tuple[Motion, ...], options: SvgOptions) -> bytes:
 
     for s in spinners:
         dwg.add(group(s))
-    body: str = dwg.tostring()
-    return ('<?xml version="1.0" encoding="utf-8" ?>\n' + body + "\n").encode("utf-8")
+    return paths.document_bytes(dwg)

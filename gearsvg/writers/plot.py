@@ -11,6 +11,7 @@ import math
 from typing import NamedTuple
 
 from ..numfmt import fmt
+from .svg import xml_bytes
 
 __all__ = ["Series", "nice_step", "to_plot_svg"]
 
@@ -133,5 +134,4 @@ def to_plot_svg(series: list[Series], tolerance_mm: float | None, title: str) ->
             )
         )
         dwg.add(dwg.text(s.label, insert=(fmt(lx + 30, 1), fmt(ly, 1)), **font))
-    body: str = dwg.tostring()
-    return ('<?xml version="1.0" encoding="utf-8" ?>\n' + body + "\n").encode("utf-8")
+    return xml_bytes(dwg.tostring())

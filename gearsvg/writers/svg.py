@@ -14,7 +14,7 @@ from typing import Any, NamedTuple
 from ..geometry import Arc, Contour, Cubic, Drawing, Line, MarkCircle, MarkLine, MarkText, Pattern
 from ..numfmt import DEFAULT_DECIMALS, fmt, fmt_many
 
-__all__ = ["SvgOptions", "marks_group", "path_data", "to_svg"]
+__all__ = ["PathSlots", "SvgOptions", "marks_group", "page_document", "path_data", "to_svg", "xml_bytes"]
 
 #: Blank space (mm) around the drawing, so that the stroke is not clipped by the page edge.
 MARGIN_MM = 1.0
@@ -151,12 +151,9 @@ def _pattern_path_data(pattern: Pattern, precision: int) -> str:
         return path_data(Contour(tuple(pattern), "CUT"), precision)
     pieces: list[str] = []
     picks: list[int] = []  # into [x0, −y0, x1, −y1, ...] of a copy's points, then the next first
-    j = 0
-    starts = []
-    for seg in period:
-        starts.append(j)
-        j += 3 if type(seg) is Cubic else 2 if type(seg) is Arc else 1
-    after = j
+    starts = pattern.starts
+    nxt = pattern.turned_xy(0, flip_y=True)
+    after = len(nxt[0])
     for i, seg in enumerate(period):
         end = starts[i + 1] if i + 1 < len(period) else after
         if type(seg) is Cubic:
@@ -177,7 +174,6 @@ def _pattern_path_data(pattern: Pattern, precision: int) -> str:
     pick = itemgetter(*picks)
     template = " ".join(pieces)
     per_chunk = max(1, PATH_CHUNK // len(period))
-    nxt = pattern.turned_xy(0, flip_y=True)
     mx, my = fmt_many([nxt[0][0], nxt[1][0]], precision)
     chunks = [f"M {mx} {my}"]
     nums: list[float] = []
@@ -199,30 +195,61 @@ def _pattern_path_data(pattern: Pattern, precision: int) -> str:
     return " ".join(chunks)
 
 
-def to_svg(drawing: Drawing, options: SvgOptions | None = None) -> bytes:
-    """The drawing as SVG bytes: one ``<path>`` per contour, inner contours first."""
+def page_document(drawing: Drawing, options: SvgOptions) -> Any:
+    """An empty svgwrite document for the drawing's page: size in the asked unit, a viewBox in
+    mm (y flipped, see the module docstring)."""
     import svgwrite  # deferred: keeps ezdxf-only and --help runs from loading it
 
-    options = options or SvgOptions()
-    p = options.precision
     x, y, w, h = page_box(drawing, options)
-    dwg = svgwrite.Drawing(
+    return svgwrite.Drawing(
         size=document_size(w, h, options.units),
         viewBox=f"{fmt(x, 3)} {fmt(-(y + h), 3)} {fmt(w, 3)} {fmt(h, 3)}",
         debug=False,
         profile="full",
     )
+
+
+class PathSlots:
+    """Path data held aside while svgwrite writes a document, and put in afterwards.
+
+    ElementTree would copy and scan megabytes of path data for characters to escape, and it
+    has none (digits, signs, points, spaces and command letters), so :meth:`document_bytes`
+    gives the same bytes as svgwrite writing the data itself.
+    """
+
+    def __init__(self) -> None:
+        self._data: list[str] = []
+
+    def slot(self, data: str) -> str:
+        """The placeholder to give svgwrite as a path's ``d``, for ``data``."""
+        self._data.append(data)
+        return f"@path{len(self._data) - 1}@"
+
+    def document_bytes(self, dwg: Any) -> bytes:
+        """The document as :func:`xml_bytes`, with the paths' data put in."""
+        head, *rest = dwg.tostring().split('d="@path')
+        out = [head]
+        for piece in rest:
+            index, tail = piece.split('@"', 1)
+            out += ('d="', self._data[int(index)], '"', tail)
+        return xml_bytes("".join(out))
+
+
+def xml_bytes(body: str) -> bytes:
+    """An SVG document's text as UTF-8 bytes, after an XML declaration, ending in a newline."""
+    return ('<?xml version="1.0" encoding="utf-8" ?>\n' + body + "\n").encode("utf-8")
+
+
+def to_svg(drawing: Drawing, options: SvgOptions | None = None) -> bytes:
+    """The drawing as SVG bytes: one ``<path>`` per contour, inner contours first."""
+    options = options or SvgOptions()
+    dwg = page_document(drawing, options)
     sw = fmt(options.stroke_width_mm, 4)
-    # Path data is put in after svgwrite has written the document: ElementTree would copy and
-    # scan megabytes of it for characters to escape, and it has none (digits, signs, points,
-    # spaces and command letters), so the bytes are the same.
-    paths: dict[str, str] = {}
+    paths = PathSlots()
     for i, contour in enumerate(drawing.contours):
-        slot = f"@path{i}@"
-        paths[slot] = path_data(contour, p)
         dwg.add(
             dwg.path(
-                d=slot,
+                d=paths.slot(path_data(contour, options.precision)),
                 id=f"cut{i}",
                 fill="none",
                 stroke=options.stroke,
@@ -231,13 +258,7 @@ def to_svg(drawing: Drawing, options: SvgOptions | None = None) -> bytes:
         )
     if drawing.marks:
         dwg.add(marks_group(dwg, drawing, options, sw))
-    body: str = dwg.tostring()
-    head, *rest = body.split('d="@path')
-    out = [head]
-    for piece in rest:
-        index, tail = piece.split('@"', 1)
-        out += ('d="', paths[f"@path{index}@"], '"', tail)
-    return ('<?xml version="1.0" encoding="utf-8" ?>\n' + "".join(out) + "\n").encode("utf-8")
+    return paths.document_bytes(dwg)
 
 
 def marks_group(dwg: Any, drawing: Drawing, options: SvgOptions, sw: str, name: str = "marks") -> Any:
