@@ -78,6 +78,18 @@ class Gear:
     internal: bool
 
 
+def as_gear(spec: Any) -> Gear:
+    """The drawn gear of a GearSpec (its outline, or a ring's teeth and rim) as a :class:`Gear`."""
+    from gearsvg.gear import gear_drawing
+
+    return Gear(
+        gear_polygon(gear_drawing(spec).contours, spec.internal),
+        spec.teeth,
+        spec.pitch_radius_mm,
+        spec.internal,
+    )
+
+
 @dataclass
 class Play:
     backlash: list[float]  # mm, per step

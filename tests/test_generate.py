@@ -14,15 +14,24 @@ from click.testing import CliRunner
 from shapely.geometry import LineString, Polygon
 
 from gearsvg.cli import cli
-from gearsvg.gear import gear_drawing, toothed_contour
+from gearsvg.gear import toothed_contour
 from gearsvg.generate import FILLET_TOLERANCE_PER_MODULE, undercut_free_shift
 from gearsvg.layout import pair_placement
 from gearsvg.mesh import make_pair, mesh_report, shifts_for_distance
 from gearsvg.rack import RackSpec, make_rack_pair, rack_contour, rack_offset_mm, rack_pair_parts, rack_report
 from gearsvg.spec import GearSpec
 from gearsvg.tooth import root_form, tooth_period
-from tests.meshcheck import Gear, contour_points, free_play, gear_polygon, rack_free_play
-from tests.oracle import ExactGear, angle_between_deg, inv, joints, pieces_of, rack_envelope, radius_crossing
+from tests.meshcheck import as_gear, contour_points, free_play, rack_free_play
+from tests.oracle import (
+    ExactGear,
+    Piece,
+    angle_between_deg,
+    inv,
+    joints,
+    pieces_of,
+    rack_envelope,
+    radius_crossing,
+)
 
 ALPHA20 = math.radians(20)
 
@@ -143,6 +152,19 @@ def test_auto_shift_is_the_undercut_limit() -> None:
     assert corners == 2 * 8
 
 
+def pitch_thickness(pieces: list[Piece], rp: float) -> float:
+    """Arc length, on the pitch circle, of the tooth that straddles the +x axis: between the
+    last flank crossing below 2π and the first above 0, where the drawn cubics cross r_p."""
+    crossings = sorted(
+        math.atan2(q[1], q[0]) % (2 * math.pi)
+        for p in pieces
+        if p.kind == "cubic"
+        for q in [radius_crossing(p, rp)]
+        if q is not None and abs(math.hypot(*q) - rp) < 1e-9
+    )
+    return (crossings[0] + 2 * math.pi - crossings[-1]) * rp
+
+
 @pytest.mark.parametrize(
     ("z", "x"),
     [pytest.param(20, 0.5, id="z20"), pytest.param(12, 0.4, id="z12"), pytest.param(40, -0.3, id="z40-neg")],
@@ -153,14 +175,7 @@ def test_shifted_thickness_and_radii(z: int, x: float) -> None:
     spec = GearSpec(module_mm=m, teeth=z, shift=x)
     pieces = pieces_of(toothed_contour(spec))
     rp = m * z / 2
-    crossings = sorted(
-        math.atan2(q[1], q[0]) % (2 * math.pi)
-        for p in pieces
-        if p.kind == "cubic"
-        for q in [radius_crossing(p, rp)]
-        if q is not None and abs(math.hypot(*q) - rp) < 1e-9
-    )
-    tooth = (crossings[0] + 2 * math.pi - crossings[-1]) * rp
+    tooth = pitch_thickness(pieces, rp)
     # The flank's own error (≤ 0.03 µm per mm) moves each crossing by at most that / cos φ.
     assert tooth == pytest.approx(
         m * (math.pi / 2 + 2 * x * math.tan(ALPHA20)), abs=2 * 0.03e-3 * m / math.cos(ALPHA20)
@@ -180,14 +195,7 @@ def test_shifted_thickness_within_0_01_um_at_a_tolerance(z: int, x: float) -> No
     spec = GearSpec(module_mm=m, teeth=z, shift=x, tolerance_mm=t)
     pieces = pieces_of(toothed_contour(spec))
     rp = m * z / 2
-    crossings = sorted(
-        math.atan2(q[1], q[0]) % (2 * math.pi)
-        for p in pieces
-        if p.kind == "cubic"
-        for q in [radius_crossing(p, rp)]
-        if q is not None and abs(math.hypot(*q) - rp) < 1e-9
-    )
-    tooth = (crossings[0] + 2 * math.pi - crossings[-1]) * rp
+    tooth = pitch_thickness(pieces, rp)
     want = m * (math.pi / 2 + 2 * x * math.tan(ALPHA20))
     # Each flank is within t along its normal, so each crossing within t/cos φ along the circle.
     assert abs(tooth - want) <= 2 * t / math.cos(ALPHA20) <= 0.01e-3
@@ -202,15 +210,6 @@ def test_ring_shift() -> None:
 
 
 # ------------------------------------------------------------------ meshing with a small pinion
-
-
-def as_gear(spec: GearSpec) -> Gear:
-    return Gear(
-        gear_polygon(gear_drawing(spec).contours, spec.internal),
-        spec.teeth,
-        spec.pitch_radius_mm,
-        spec.internal,
-    )
 
 
 def rotate(pr: object, steps: int = 12):  # type: ignore[no-untyped-def]

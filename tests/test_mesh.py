@@ -7,11 +7,10 @@ from dataclasses import replace
 
 import pytest
 
-from gearsvg.gear import gear_drawing
 from gearsvg.layout import make_planetary, pair_placement, planetary_placement
 from gearsvg.mesh import make_pair, mesh_report, overlap_depth
 from gearsvg.spec import GearSpec, GeometryError
-from tests.meshcheck import Gear, free_play, gear_polygon
+from tests.meshcheck import as_gear, free_play
 from tests.oracle import inv
 
 #: The rotation test's bounds (issue 3): backlash within ±2% of the asked, varying by < 1 µm.
@@ -30,15 +29,6 @@ def pair_of(
 ):  # type: ignore[no-untyped-def]
     return make_pair(
         GearSpec(module_mm=m, teeth=z1, pressure_angle_deg=a), z2, jt, by, {"internal": internal}
-    )
-
-
-def as_gear(spec: GearSpec) -> Gear:
-    return Gear(
-        gear_polygon(gear_drawing(spec).contours, spec.internal),
-        spec.teeth,
-        spec.pitch_radius_mm,
-        spec.internal,
     )
 
 
