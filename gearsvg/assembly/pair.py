@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import replace
+from typing import Any
 
 from gearsvg.assembly.mesh import MeshReport, PairSpec, make_pair, mesh_report, shifts_for_distance
 from gearsvg.assembly.placed import Placed, mark_arm, motion_of, placed_part
@@ -255,6 +256,7 @@ def build_profile_pair(
     *,
     backlash_mm: float | None = None,
     pin_diameter_mm: float | None = None,
+    addendum_form: str | None = None,
     tolerance_mm: float | None = None,
     curves: str = "cubic",
     bore_mm: float | None = None,
@@ -264,14 +266,24 @@ def build_profile_pair(
     ``teeth`` drives, at the origin.
 
     Cycloidal: the gear with fewer teeth is the pinion (a pinion that drives is warned of by
-    the mesh report); backlash the standard's, or ``backlash_mm`` shared, jt/2 each.  Lantern:
+    the mesh report); backlash the standard's, or ``backlash_mm`` shared, jt/2 each; the
+    wheel's addendum ``addendum_form`` ("exact" or "ogive"; None: "exact").  Lantern:
     ``teeth`` is the wheel's, ``mate_teeth`` the lantern's pins.
     """
     from gearsvg.profiles.registry import make_system
 
     if profile == "lantern":
         driver = make_system(
-            profile, module_mm, teeth, mate_teeth, "wheel", backlash_mm, pin_diameter_mm, tolerance_mm, curves
+            profile,
+            module_mm,
+            teeth,
+            mate_teeth,
+            "wheel",
+            backlash_mm,
+            pin_diameter_mm,
+            tolerance_mm,
+            curves,
+            addendum_form=addendum_form,
         )
         driven = make_system(
             profile,
@@ -287,14 +299,18 @@ def build_profile_pair(
         names = ("wheel", "lantern")
         jt = driver.backlash_value_mm  # type: ignore[attr-defined]
     else:
-        driver = make_system(
-            profile, module_mm, teeth, mate_teeth, None, backlash_mm, pin_diameter_mm, tolerance_mm, curves
-        )
-        driven = make_system(
-            profile, module_mm, mate_teeth, teeth, None, backlash_mm, pin_diameter_mm, tolerance_mm, curves
-        )
         names = ("wheel", "pinion") if teeth >= mate_teeth else ("pinion", "wheel")
-        jt = math.pi * module_mm - driver.tooth_thickness_mm - driven.tooth_thickness_mm  # type: ignore[attr-defined]
+
+        def gear(z: int, z_mate: int) -> Any:
+            # The gear with fewer teeth is the pinion (two of the same count are both wheels).
+            role = "pinion" if z < z_mate else "wheel"
+            form = addendum_form if role == "wheel" else None
+            return make_system(
+                profile, module_mm, z, z_mate, role, backlash_mm, pin_diameter_mm, tolerance_mm, curves, form
+            )
+
+        driver, driven = gear(teeth, mate_teeth), gear(mate_teeth, teeth)
+        jt = math.pi * module_mm - driver.tooth_thickness_mm - driven.tooth_thickness_mm
     a = driver.pitch_radius_mm + driven.pitch_radius_mm
     return PairSpec(
         GearSpec.of(driver, bore_mm=bore_mm),

@@ -7,8 +7,9 @@ from typing import TYPE_CHECKING, Any
 
 import click
 
-from gearsvg.cli.jobs import build_spec, library, output_precision, write_output
+from gearsvg.cli.jobs import library, output_precision, write_output
 from gearsvg.cli.options import gear_options, option
+from gearsvg.cli.profile import build_spec
 from gearsvg.numfmt import DEFAULT_DECIMALS, fmt, fmt_mm, quantize
 
 if TYPE_CHECKING:

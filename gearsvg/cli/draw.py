@@ -15,7 +15,6 @@ import click
 from gearsvg.cli.jobs import (
     DrawingCommand,
     Job,
-    build_spec,
     check_animate,
     library,
     take_hub,
@@ -35,6 +34,7 @@ from gearsvg.cli.options import (
     pair_options,
     size_options,
 )
+from gearsvg.cli.profile import build_spec
 from gearsvg.numfmt import fmt_mm
 
 if TYPE_CHECKING:
@@ -148,7 +148,8 @@ def build_system_pair(profile: str, kw: dict[str, Any]) -> PairSpec:
             kw["teeth"],
             kw["mate"],
             backlash_mm=kw["backlash_mm"],
-            pin_diameter_mm=kw["pin_diameter_mm"],
+            pin_diameter_mm=kw.get("pin_diameter_mm"),
+            addendum_form=kw.get("addendum_form"),
             tolerance_mm=kw["tolerance_mm"],
             curves=kw["curves"],
             bore_mm=kw["bore_mm"],

@@ -9,8 +9,9 @@ import click
 
 from gearsvg.cli.draw import build_pair
 from gearsvg.cli.drive import or_a_drive
-from gearsvg.cli.jobs import build_spec, library, warn
+from gearsvg.cli.jobs import library, warn
 from gearsvg.cli.options import BACKLASH_DEFAULT, BACKLASH_HELP, gear_options, option
+from gearsvg.cli.profile import build_spec
 from gearsvg.numfmt import fmt, quantize
 
 if TYPE_CHECKING:
@@ -211,6 +212,7 @@ def _system_info(mate: int | None, as_json: bool, kw: dict[str, Any]) -> None:
             mate,
             backlash_mm=kw["backlash_mm"] or None,
             pin_diameter_mm=kw.get("pin_diameter_mm"),
+            addendum_form=kw.get("addendum_form"),
             bore_mm=kw.get("bore_mm"),
         ),
         usage=True,

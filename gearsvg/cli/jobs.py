@@ -22,7 +22,6 @@ from gearsvg.limits import MM_PER_INCH
 
 if TYPE_CHECKING:
     from gearsvg.geometry import Motion, Part
-    from gearsvg.parts.spec import GearSpec
     from gearsvg.writers.encode import EncodeOptions
 
 
@@ -212,32 +211,6 @@ def take_output(kw: dict[str, Any]) -> Output:
     out = Output(**{k: kw.pop(k) for k in OUTPUT_KEYS})
     kw.update(out.drawing)
     return out
-
-
-def build_spec(**kw: Any) -> GearSpec:
-    """A GearSpec from CLI values; contradictions are usage errors, the rest geometry errors."""
-    from gearsvg.parts.spec import GearSpec
-    from gearsvg.profiles.rackcut import auto_shift
-
-    profile = kw.pop("profile", "involute")
-    if profile != "involute":
-        raise click.UsageError(
-            f"--profile {profile} is drawn by `gear` and `pair`; this command reports involutes"
-        )
-    for key, flag in (("role", "--role"), ("pin_diameter_mm", "--pin-diameter")):
-        if kw.pop(key, None) is not None:
-            raise click.UsageError(f"{flag} applies to --profile cycloidal or lantern")
-    if kw.get("shift") == "auto":
-        kw["shift"] = auto_shift(
-            kw["teeth"],
-            kw["pressure_angle_deg"],
-            bool(kw.get("internal")),
-            kw.get("addendum_coef"),
-            kw.get("dedendum_coef"),
-            kw.get("rack_tip_coef"),
-        )
-    spec: GearSpec = library(lambda: GearSpec(**kw), usage=True)
-    return spec
 
 
 #: The running command's options, while a :class:`Job` makes its bytes outside the command.

@@ -426,6 +426,13 @@ OPTIONS: dict[str, Opt] = {
             default_text="the gear with fewer teeth than its --mate is the pinion",
         ),
         Opt(
+            "addendum-form",
+            choices=("exact", "ogive"),
+            help="Cycloidal wheel's addendum: the exact epicycloid at the standard's height f·m, "
+            "or BS 978-2's ogive, an arc of radius fr·m through the pitch point and the tip.",
+            default_text="exact",
+        ),
+        Opt(
             "pin-diameter",
             "pin_diameter_mm",
             limit="pin-diameter",
@@ -502,7 +509,7 @@ def gear_options(f: F) -> F:
 
 
 #: The tooth system and what the cycloidal and lantern systems need besides (issue 15).
-profile_options = options("profile", "role", "pin-diameter")
+profile_options = options("profile", "role", "addendum-form", "pin-diameter")
 
 
 #: Kerf and marks: shared by every drawing command.
@@ -573,6 +580,7 @@ def pair_options(f: F) -> F:
             option("outer-diameter", help=RING_RIM_HELP),
             option("rack-height"),
             option("profile"),
+            option("addendum-form"),
             option("pin-diameter"),
             option("plates"),
         ],

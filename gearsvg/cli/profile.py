@@ -1,4 +1,4 @@
-"""``--profile``: which tooth system a command draws, and the checks that go with it.
+"""``--profile``: which tooth system a command draws, the checks that go with it, and its spec.
 
 The involute is the default and keeps every option; a cycloidal or lantern gear is designed
 for its mate (``--mate``) and takes none of the involute's tooth options.  The tooth system's
@@ -34,30 +34,26 @@ INVOLUTE_ONLY: dict[str, tuple[Any, str]] = {
     "rack_height_mm": (None, "--rack-height"),
 }
 
-#: Options of the other systems, by keyword, with their defaults and flags.
-SYSTEM_ONLY: dict[str, tuple[Any, str]] = {
-    "role": (None, "--role"),
-    "pin_diameter_mm": (None, "--pin-diameter"),
-    "plates": ("1", "--plates"),
+#: Options of the other systems, by keyword: their defaults, flags, and the systems they apply to.
+SYSTEM_ONLY: dict[str, tuple[Any, str, tuple[str, ...]]] = {
+    "role": (None, "--role", ("cycloidal", "lantern")),
+    "addendum_form": (None, "--addendum-form", ("cycloidal",)),
+    "pin_diameter_mm": (None, "--pin-diameter", ("lantern",)),
+    "plates": ("1", "--plates", ("lantern",)),
 }
 
 
 def take_profile(kw: dict[str, Any]) -> str:
     """Pop ``--profile``; refuse the options that do not apply to it (popping them for others)."""
     profile: str = kw.pop("profile", "involute")
+    for key, (default, flag, systems) in SYSTEM_ONLY.items():
+        if profile not in systems and key in kw and kw.pop(key) != default:
+            raise click.UsageError(f"{flag} applies to --profile {' or '.join(systems)}")
     if profile == "involute":
-        for key, (default, flag) in SYSTEM_ONLY.items():
-            if key in kw and kw[key] != default:
-                raise click.UsageError(f"{flag} applies to --profile cycloidal or lantern")
-            kw.pop(key, None)
         return profile
     for key, (default, flag) in INVOLUTE_ONLY.items():
         if key in kw and kw.pop(key) != default:
             raise click.UsageError(f"{flag} applies to involute gears, not to --profile {profile}")
-    if profile == "cycloidal" and kw.get("pin_diameter_mm") is not None:
-        raise click.UsageError("--pin-diameter applies to --profile lantern")
-    if profile == "cycloidal" and kw.get("plates", "1") != "1":
-        raise click.UsageError("--plates applies to --profile lantern")
     return profile
 
 
@@ -86,9 +82,33 @@ def build_system_gear(profile: str, mate: int, kw: dict[str, Any]) -> GearSpec:
             kw.pop("pin_diameter_mm", None),
             kw.pop("tolerance_mm"),
             kw.pop("curves"),
+            addendum_form=kw.pop("addendum_form", None),
         ),
         usage=True,
     )
     kw.pop("plates", None)
     spec: GearSpec = library(lambda: GearSpec.of(system, **kw), usage=True)
+    return spec
+
+
+def build_spec(**kw: Any) -> GearSpec:
+    """A GearSpec from CLI values; contradictions are usage errors, the rest geometry errors."""
+    from gearsvg.parts.spec import GearSpec
+    from gearsvg.profiles.rackcut import auto_shift
+
+    profile = take_profile(kw)  # refuses the other systems' options
+    if profile != "involute":
+        raise click.UsageError(
+            f"--profile {profile} is drawn by `gear` and `pair`; this command reports involutes"
+        )
+    if kw.get("shift") == "auto":
+        kw["shift"] = auto_shift(
+            kw["teeth"],
+            kw["pressure_angle_deg"],
+            bool(kw.get("internal")),
+            kw.get("addendum_coef"),
+            kw.get("dedendum_coef"),
+            kw.get("rack_tip_coef"),
+        )
+    spec: GearSpec = library(lambda: GearSpec(**kw), usage=True)
     return spec

@@ -9,7 +9,8 @@ Each returns the lines to print (empty when all is well), with the numbers that 
 - :func:`ring_tip_warning`: a ring's tips inside its base circle, where no involute exists;
 - :func:`web_warnings`: material thinner than MIN_WEB_PER_MODULE·m between two cuts.
 
-:func:`gear_warnings` is all of them for one gear; `pair`, `planetary`, `rack`, `gear`,
+:func:`gear_warnings` is all of them for one gear (for a cycloidal or lantern gear, its tooth
+system's own and the webs); `pair`, `planetary`, `rack`, `gear`,
 `info` and `batch` print what it returns.
 """
 
@@ -20,6 +21,7 @@ import math
 from gearsvg.numfmt import fmt_mm
 from gearsvg.parts.spec import GearSpec
 from gearsvg.profiles.rackcut import least_undercut_free_shift
+from gearsvg.profiles.registry import warnings_of
 from gearsvg.profiles.tooth import root_form, tip_land_mm, tooth_period
 
 __all__ = [
@@ -137,7 +139,13 @@ def web_warnings(spec: GearSpec, name: str = "gear") -> list[str]:
 
 
 def gear_warnings(spec: GearSpec, name: str = "gear") -> list[str]:
-    """Every warning about one gear, in a fixed order (a ring is named "ring" by default)."""
+    """Every warning about one gear, in a fixed order (a ring is named "ring" by default).
+
+    A gear of another tooth system has its system's own warnings
+    (gearsvg.profiles.registry.warnings_of) in place of the involute's, and the same webs.
+    """
+    if spec.profile != "involute":
+        return list(warnings_of(spec.profile_spec)) + web_warnings(spec, name)
     if spec.internal and name == "gear":
         name = "ring"
     return (

@@ -122,11 +122,13 @@ def make_system(
     pin_diameter_mm: float | None = None,
     tolerance_mm: float | None = None,
     curves: str = "cubic",
+    addendum_form: str | None = None,
 ) -> ToothSystem:
     """One gear of a cycloidal or lantern pair, designed for its mate of ``mate_teeth``.
 
     ``role`` None: the gear with fewer teeth than its mate is the pinion (a lantern's pinion
-    is its disc of ``teeth`` pins), else the wheel.
+    is its disc of ``teeth`` pins), else the wheel.  ``addendum_form`` is a cycloidal wheel's
+    ("exact" or "ogive"; None: "exact"); a pinion's addendum is its BS 978-2 profile's.
     """
     if role is None:
         role = "pinion" if teeth < mate_teeth else "wheel"
@@ -135,9 +137,16 @@ def make_system(
 
         if pin_diameter_mm is not None:
             raise ValueError("pin-diameter applies to lantern gears")
+        if addendum_form is not None and role != "wheel":
+            raise ValueError(
+                f"addendum-form applies to a cycloidal wheel: the {teeth}-leaf pinion's addendum is "
+                "its BS 978-2 profile's (A round, B or C ogival)"
+            )
         return CycloidalSpec(
-            module_mm, teeth, mate_teeth, role, None, None, backlash_mm, tolerance_mm, curves
+            module_mm, teeth, mate_teeth, role, addendum_form, None, backlash_mm, tolerance_mm, curves
         )
+    if addendum_form is not None:
+        raise ValueError("addendum-form applies to cycloidal gears")
     if profile == "lantern":
         from gearsvg.profiles.lantern import LanternDisc, LanternSpec
 
