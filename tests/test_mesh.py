@@ -307,3 +307,23 @@ def test_sampled_outline_is_the_oracles_points(root: str) -> None:
     got = contour_points(contour)
     assert got.shape == (len(expected), 2)
     assert [tuple(p) for p in got.tolist()] == expected
+
+
+@pytest.mark.parametrize(
+    ("teeth", "mate", "internal"),
+    [(24, 52, False), (6, 40, False), (22, 42, True)],
+    ids=["24-52", "6-40-undercut", "ring-22-42"],
+)
+def test_skipping_points_by_their_depth_bound_changes_nothing(
+    teeth: int, mate: int, internal: bool, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """mesh_report's sweep skips a point whose radius alone shows it cannot be deeper than the
+    worst found so far (OutlineIndex.depth_bound); looking every point up gives the same report,
+    to the bit."""
+    from gearsvg.assembly.mesh import OutlineIndex, make_pair, mesh_report
+    from gearsvg.parts.spec import GearSpec
+
+    pair = make_pair(GearSpec(module_mm=2, teeth=teeth), mate, 0.08, "center", {"internal": internal})
+    quick = mesh_report(pair)
+    monkeypatch.setattr(OutlineIndex, "depth_bound", lambda self, r, internal: math.inf)
+    assert mesh_report(pair) == quick

@@ -144,3 +144,30 @@ def test_transmission_error_through_a_pitch(name: str) -> None:
     )
     bound = 2e-3 if name == "clock-60-8" else 0.5e-3
     assert (max(te) - min(te)) * r2 < bound
+
+
+@pytest.mark.parametrize("name", list(PAIRS))
+def test_the_sweep_looks_at_every_point_that_can_reach_the_mate(
+    name: str, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """The sweep keeps only the points that can come near the other gear as they turn, and skips
+    those whose depth bound cannot raise the worst: the same answer, to the bit, as looking at
+    every point of both outlines, all of them looked up.  (The driven gear's points were once
+    chosen near the driver's centre as if the driven gear were not turned as it is drawn, on its
+    far side: the 60/8 pinion's roots were never looked at, and the least gap read 0.318 mm
+    where it is 0.270 mm.)"""
+    from gearsvg.assembly import profile_mesh
+    from gearsvg.assembly.mesh import OutlineIndex
+
+    profile, m, z, mate, kw = PAIRS[name]
+    pair = build_profile_pair(profile, m, z, mate, **kw)
+    quick = profile_mesh.rotation_overlap(pair)
+    whole = profile_mesh._Body.__init__
+
+    def every_point(self, spec, near, reach, turn):  # type: ignore[no-untyped-def]
+        whole(self, spec, near, math.inf, turn)
+        self.pin_radius = math.inf  # no pin point skipped either
+
+    monkeypatch.setattr(profile_mesh._Body, "__init__", every_point)
+    monkeypatch.setattr(OutlineIndex, "depth_bound", lambda self, r, internal: math.inf)
+    assert profile_mesh.rotation_overlap(pair) == quick

@@ -258,6 +258,10 @@ class OutlineIndex:
     point's polar angle can cross that ray, so they are kept in angular buckets.  Outlines
     with undercut are not star-shaped (their polar angle turns back along the flank), which
     this handles.  ``depth`` is how far along the ray the nearest crossing is, positive inside.
+
+    Every crossing lies between ``r_min`` (the chords' least distance from the centre) and
+    ``r_max`` (their farthest end), which bounds the depth of a point outside that annulus
+    without looking at a chord (:meth:`depth_bound`).
     """
 
     def __init__(self, contour: Contour, per_segment: int = 24, buckets: int = 4096) -> None:
@@ -267,6 +271,8 @@ class OutlineIndex:
             pts += [(q.x, q.y) for q in (seg.point(i / n) for i in range(n))]
         self.n = buckets
         self.bins: list[list[tuple[float, float, float, float]]] = [[] for _ in range(buckets)]
+        self.r_max = max(math.hypot(x, y) for x, y in pts)
+        self.r_min = min(_chord_distance(pts[i], pts[(i + 1) % len(pts)]) for i in range(len(pts)))
         two_pi = 2.0 * math.pi
         for i in range(len(pts)):
             (x0, y0), (x1, y1) = pts[i], pts[(i + 1) % len(pts)]
@@ -277,6 +283,17 @@ class OutlineIndex:
             k1 = k0 + math.ceil(abs(span) / two_pi * buckets) + 1
             for k in range(k0, k1 + 1):
                 self.bins[k % buckets].append((x0, y0, x1, y1))
+
+    def depth_bound(self, r: float, internal: bool) -> float:
+        """An upper bound of the material's depth (:func:`_depth`) at a point r from the centre.
+
+        Outside the annulus r_min..r_max the nearest crossing is at least the distance to it:
+        beyond r_max an external gear's point is outside by r − r_max or more; within r_min a
+        ring's point is in its bore, out of its material, by r_min − r or more.
+        """
+        if internal:
+            return r - self.r_min if r < self.r_min else math.inf
+        return self.r_max - r if r > self.r_max else math.inf
 
     def depth(self, p: Vec) -> float:
         """How far inside the outline p lies, along its radial ray (negative: outside)."""
@@ -303,6 +320,39 @@ class OutlineIndex:
                 crossings += 1
             nearest = min(nearest, abs(t - r))
         return nearest if crossings % 2 == 1 else -nearest
+
+
+def _chord_distance(a: tuple[float, float], b: tuple[float, float]) -> float:
+    """The least distance from the centre to the chord ab."""
+    dx, dy = b[0] - a[0], b[1] - a[1]
+    ll = dx * dx + dy * dy
+    s = 0.0 if ll == 0.0 else min(1.0, max(0.0, -(a[0] * dx + a[1] * dy) / ll))
+    return math.hypot(a[0] + s * dx, a[1] + s * dy)
+
+
+def deepest(
+    points: list[Vec],
+    place: tuple[float, float, Vec, Vec, float, float],
+    index: OutlineIndex,
+    internal: bool,
+    worst: float,
+) -> float:
+    """max(worst, the deepest of ``points`` in the material of ``index``), each point p placed
+    as turn₂(turn₁(p) + a − b): place = (cos₁, sin₁, a, b, cos₂, sin₂).
+
+    A point whose :meth:`OutlineIndex.depth_bound` is no deeper than ``worst`` cannot raise it
+    and is not looked up: the result is the same as looking up every point.
+    """
+    c1, s1, a, b, c2, s2 = place
+    for p in points:
+        # The same operations, in the same order, as _turn(_turn(p, c1, s1) + a - b, c2, s2).
+        x = (p.x * c1 - p.y * s1 + a.x) - b.x
+        y = (p.x * s1 + p.y * c1 + a.y) - b.y
+        w = Vec(x * c2 - y * s2, x * s2 + y * c2)
+        if index.depth_bound(math.hypot(w.x, w.y), internal) <= worst:
+            continue
+        worst = max(worst, _depth(index, internal, w))
+    return worst
 
 
 def _depth(index: OutlineIndex, internal: bool, p: Vec) -> float:
@@ -382,16 +432,12 @@ def _overlap(mesh: _Mesh, t: float, extra: float = 0.0, shift: float = 0.0) -> f
     pin_c = mesh.pin_c + Vec(shift, 0.0)
     ct, st = math.cos(t), math.sin(t)
     cu, su = math.cos(-u), math.sin(-u)
-    worst = -math.inf
-    for p in mesh.pin_points:
-        w = _turn(_turn(p, ct, st) + pin_c - mesh.mate_c, cu, su)
-        worst = max(worst, _depth(mesh.mate_profile, pair.internal, w))
+    worst = deepest(
+        mesh.pin_points, (ct, st, pin_c, mesh.mate_c, cu, su), mesh.mate_profile, pair.internal, -math.inf
+    )
     cti, sti = math.cos(-t), math.sin(-t)
     cuf, suf = math.cos(u), math.sin(u)
-    for q in mesh.mate_points:
-        w = _turn(_turn(q, cuf, suf) + mesh.mate_c - pin_c, cti, sti)
-        worst = max(worst, _depth(mesh.pin_profile, False, w))
-    return worst
+    return deepest(mesh.mate_points, (cuf, suf, mesh.mate_c, pin_c, cti, sti), mesh.pin_profile, False, worst)
 
 
 def overlap_depth(pair: PairSpec, pinion_turn: float, mate_extra: float = 0.0, shift: float = 0.0) -> float:

@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import math
 
-from gearsvg.assembly.mesh import OVERLAP_TOLERANCE_PER_MODULE, MeshReport, OutlineIndex, PairSpec
+from gearsvg.assembly.mesh import OVERLAP_TOLERANCE_PER_MODULE, MeshReport, OutlineIndex, PairSpec, deepest
 from gearsvg.geometry import Arc, Contour, Line, Vec
 from gearsvg.numfmt import fmt_mm
 from gearsvg.parts.gear import toothed_contour
@@ -33,9 +33,11 @@ def _points(contour: Contour, per_segment: int = 16) -> list[Vec]:
 
 class _Body:
     """A gear's meshing material in its own frame: an indexed toothed outline, or pins (the
-    circles of its tooth system's holes), and the points of its boundary near ``near``."""
+    circles of its tooth system's holes), and the points of its boundary that can come within
+    ``reach`` of ``near`` while the gear turns by up to ``turn``: a point p moves |p|·turn along
+    its arc at most, so its distance to ``near`` changes by no more than that."""
 
-    def __init__(self, spec: GearSpec, near: Vec, reach: float) -> None:
+    def __init__(self, spec: GearSpec, near: Vec, reach: float, turn: float) -> None:
         holes = profile_holes(spec.profile_spec)
         self.pins: list[tuple[Vec, float]] = []
         self.index: OutlineIndex | None = None
@@ -48,18 +50,29 @@ class _Body:
         else:
             contours = (toothed_contour(spec),)
             self.index = OutlineIndex(contours[0])
-        self.points = [p for c in contours for p in _points(c) if (p - near).norm() <= reach]
+        self.points = [
+            p for c in contours for p in _points(c) if (p - near).norm() <= reach + p.norm() * turn
+        ]
+        # The pins' centres all lie on one circle (a lantern's pitch circle), and their radii
+        # are one radius: a point's depth in any pin is at most rp − | |p| − rc |.
+        self.pin_circle = self.pins[0][0].norm() if self.pins else 0.0
+        self.pin_radius = max((r for _, r in self.pins), default=0.0)
 
-    def depth(self, p: Vec) -> float:
-        """How far p lies inside the material (negative: outside)."""
+    def deepest(
+        self, points: list[Vec], place: tuple[float, float, Vec, Vec, float, float], worst: float
+    ) -> float:
+        """max(worst, the deepest of ``points`` placed as gearsvg.assembly.mesh.deepest does)."""
         if self.index is not None:
-            return self.index.depth(p)
-        return max(r - (p - c).norm() for c, r in self.pins)
-
-
-def _turn(p: Vec, a: float) -> Vec:
-    c, s = math.cos(a), math.sin(a)
-    return Vec(p.x * c - p.y * s, p.x * s + p.y * c)
+            return deepest(points, place, self.index, False, worst)
+        c1, s1, a, b, c2, s2 = place
+        for p in points:
+            x = (p.x * c1 - p.y * s1 + a.x) - b.x
+            y = (p.x * s1 + p.y * c1 + a.y) - b.y
+            w = Vec(x * c2 - y * s2, x * s2 + y * c2)
+            if self.pin_radius - abs(math.hypot(w.x, w.y) - self.pin_circle) <= worst:
+                continue
+            worst = max(worst, *(r - (w - c).norm() for c, r in self.pins))
+        return worst
 
 
 class _Pair:
@@ -70,8 +83,13 @@ class _Pair:
         d1, d2 = pair.pinion, pair.mate
         # Points of one gear that can reach the other: within the other's tip circle (+ margin).
         m = d1.module_mm
-        self.driver = _Body(d1, self.mate_c, d2.tip_radius_mm + 2.0 * m)
-        self.driven = _Body(d2, Vec(-a, 0.0), d1.tip_radius_mm + 2.0 * m)
+        # The driver turns through one of its pitches, the driven gear through one of its own.
+        # In the driven gear's own frame, set at rest as drawn (turned by mate_turn(0)), the
+        # driver's centre is (−a, 0) turned back by that angle.
+        u0 = self.mate_turn(0.0)
+        driver_c = Vec(-a * math.cos(u0), a * math.sin(u0))
+        self.driver = _Body(d1, self.mate_c, d2.tip_radius_mm + 2.0 * m, 2.0 * math.pi / d1.teeth)
+        self.driven = _Body(d2, driver_c, d1.tip_radius_mm + 2.0 * m, 2.0 * math.pi / d2.teeth)
 
     def mate_turn(self, t: float) -> float:
         pair = self.pair
@@ -81,14 +99,11 @@ class _Pair:
         """Deepest penetration (mm) of either body into the other, the driver turned by t and
         the driven gear by the exact ratio plus ``extra``."""
         u = self.mate_turn(t) + extra
-        worst = -math.inf
-        for p in self.driver.points:
-            w = _turn(_turn(p, t) - self.mate_c, -u)
-            worst = max(worst, self.driven.depth(w))
-        for q in self.driven.points:
-            w = _turn(_turn(q, u) + self.mate_c, -t)
-            worst = max(worst, self.driver.depth(w))
-        return worst
+        ct, st, cu, su = math.cos(t), math.sin(t), math.cos(u), math.sin(u)
+        origin = Vec(0.0, 0.0)
+        # Driver points into the driven gear's frame, then the driven gear's into the driver's.
+        worst = self.driven.deepest(self.driver.points, (ct, st, origin, self.mate_c, cu, -su), -math.inf)
+        return self.driver.deepest(self.driven.points, (cu, su, self.mate_c, origin, ct, -st), worst)
 
 
 def rotation_overlap(pair: PairSpec, steps: int = 40) -> tuple[float, float]:
