@@ -1,6 +1,6 @@
 """gearsvg.cli.profile: cycloidal and lantern gears through the command line, with every option
-that changes their cut (kerf, bore, tolerance down to 1 nm, DXF biarcs, the ogive, marks,
---sheet, --animate), read back from the written file.
+that changes their cut (kerf, bore, holes, spokes, tolerance down to 1 nm, DXF biarcs, the
+ogive, marks, --sheet, --animate), read back from the written file.
 
 Each file is written by ``gearsvg`` (click's CliRunner; one case also as a real subprocess) and
 read back by svgelements or ezdxf (tests/readback.py).  The flank points are compared with the
@@ -563,3 +563,107 @@ def test_options_of_another_system_are_refused(tmp_path: Path, args: list[str], 
     assert message in r.err
     assert len(r.err.strip().splitlines()) == 1
     assert list(tmp_path.iterdir()) == []
+
+
+HUBS = [
+    pytest.param(
+        [
+            "--profile",
+            "cycloidal",
+            "-m",
+            "1",
+            "-z",
+            "60",
+            "--mate",
+            "8",
+            "--holes",
+            "4",
+            "--hole-diameter",
+            "3",
+            "--hole-circle",
+            "20",
+        ],
+        4 + 2,
+        id="cycloid-holes",
+    ),
+    pytest.param(
+        [
+            "--profile",
+            "cycloidal",
+            "-m",
+            "1",
+            "-z",
+            "60",
+            "--mate",
+            "8",
+            "--spokes",
+            "5",
+            "--hub",
+            "14",
+            "--rim",
+            "6",
+        ],
+        5 + 2,
+        id="cycloid-spokes",
+    ),
+    pytest.param(
+        [
+            "--profile",
+            "lantern",
+            "-m",
+            "1",
+            "-z",
+            "40",
+            "--mate",
+            "8",
+            "--spokes",
+            "4",
+            "--hub",
+            "12",
+            "--rim",
+            "5",
+            "--kerf",
+            "0.2",
+        ],
+        4 + 2,
+        id="lantern-spokes-kerf",
+    ),
+    pytest.param(
+        [
+            "--profile",
+            "lantern",
+            "-m",
+            "2",
+            "-z",
+            "12",
+            "--mate",
+            "40",
+            "--holes",
+            "3",
+            "--hole-diameter",
+            "2",
+            "--hole-circle",
+            "8",
+        ],
+        12 + 3 + 2,
+        id="lantern-disc-holes",
+    ),
+]
+
+
+@pytest.mark.parametrize("fmt", ["svg", "dxf"])
+@pytest.mark.parametrize(("args", "contours"), HUBS)
+def test_holes_and_spokes_are_cut(args: list[str], contours: int, fmt: str) -> None:
+    """--holes and --spokes (with --bore 5): every contour is there, each cut inside the toothed
+    outline (or the disc), none touching another."""
+    data = write("gear", *args, "--bore", "5", fmt=fmt)
+    polys = [shapely.Polygon(o.points) for o in outlines(data, fmt)]
+    assert len(polys) == contours
+    assert all(p.is_valid for p in polys)
+    body = max(polys, key=lambda p: p.area)
+    for i, p in enumerate(polys):
+        if p is not body:
+            assert body.contains(p)
+        for q in polys[i + 1 :]:
+            if body not in (p, q):
+                assert p.distance(q) > 0.1
