@@ -40,6 +40,8 @@ PAIRS = {
     "clock-60-8": ("cycloidal", 0.8, 60, 8, {}),
     "cycloid-96-12": ("cycloidal", 0.8, 96, 12, {}),
     "lantern-40-8": ("lantern", 1.0, 40, 8, {}),
+    # The standard's ogive in place of the exact epicycloid (--addendum-form ogive).
+    "clock-60-8-ogive": ("cycloidal", 0.8, 60, 8, {"addendum_form": "ogive"}),
 }
 
 
@@ -128,7 +130,9 @@ def test_transmission_error_through_a_pitch(name: str) -> None:
     and the polygons' sampling): under 0.5 µm (measured 0.08 µm for 96/12, 0.11 µm for the
     lantern).  60/8 has a contact ratio of 0.81: for a fifth of each pitch the wheel's radial
     flank drives the pinion's ogival tip in approach, which is not conjugate, near the pitch
-    point: measured 0.90 µm, bound 2 µm (0.5 µm fails it).
+    point: measured 0.90 µm, bound 2 µm (0.5 µm fails it).  The ogive is not conjugate to the
+    pinion's radial flank anywhere: measured −7.9 to +13.9 µm (−509″ to +895″), 24 times the
+    exact wheel's, held between 10 and 30 µm.
     """
     profile, m, z1, z2, kw = PAIRS[name]
     pair = build_profile_pair(profile, m, z1, z2, **kw)
@@ -142,8 +146,12 @@ def test_transmission_error_through_a_pitch(name: str) -> None:
         f"{(min(te) - mean) * ARCSEC:+.2f} to {(max(te) - mean) * ARCSEC:+.2f} arcsec; "
         f"driving-side share of the backlash {-mean * r2:.4f} mm"
     )
+    spread = (max(te) - min(te)) * r2
+    if name == "clock-60-8-ogive":
+        assert 10e-3 < spread < 30e-3
+        return
     bound = 2e-3 if name == "clock-60-8" else 0.5e-3
-    assert (max(te) - min(te)) * r2 < bound
+    assert spread < bound
 
 
 @pytest.mark.parametrize("name", list(PAIRS))
