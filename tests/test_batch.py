@@ -81,6 +81,34 @@ SAME = [
         "svg",
         id="rack",
     ),
+    pytest.param(
+        'profile = "cycloidal"\nmodule = 0.8\nteeth = 60\nmate = 8\naddendum-form = "ogive"\nbore = 3',
+        [
+            *("gear", "--profile", "cycloidal", "-m", "0.8", "-z", "60", "--mate", "8"),
+            *("--addendum-form", "ogive", "--bore", "3"),
+        ],
+        "svg",
+        id="gear-cycloidal-ogive",
+    ),
+    pytest.param(
+        'profile = "cycloidal"\nmodule = 0.8\nteeth = 96\nmate = 12\nkerf = 0.1\nsheet = "150x100"',
+        [
+            *("pair", "--profile", "cycloidal", "-m", "0.8", "-z", "96", "--mate", "12"),
+            *("--kerf", "0.1", "--sheet", "150x100"),
+        ],
+        "dxf",
+        id="pair-cycloidal-sheet",
+    ),
+    pytest.param(
+        'profile = "lantern"\nmodule = 1\nteeth = 40\nmate = 8\npin-diameter = 1.5\nplates = "2"\n'
+        'sheet = "120x60"',
+        [
+            *("pair", "--profile", "lantern", "-m", "1", "-z", "40", "--mate", "8"),
+            *("--pin-diameter", "1.5", "--plates", "2", "--sheet", "120x60"),
+        ],
+        "svg",
+        id="pair-lantern",
+    ),
 ]
 
 
@@ -308,6 +336,21 @@ INVALID = [
             "rack[1]: missing key 'output'",
         ],
         id="every-error-at-once",
+    ),
+    pytest.param(
+        '[[gear]]\noutput = "a.svg"\nprofile = "cycloidal"\nmodule = 1\nteeth = 8\nmate = 60\n'
+        'addendum-form = "exact"\n',
+        [
+            "gear[1]: addendum-form applies to a cycloidal wheel: the 8-leaf pinion's addendum is its "
+            "BS 978-2 profile's (A round, B or C ogival)"
+        ],
+        id="addendum-form-of-a-pinion",
+    ),
+    pytest.param(
+        '[[pair]]\noutput = "a.svg"\nprofile = "lantern"\nmodule = 1\nteeth = 40\nmate = 8\n'
+        'addendum-form = "ogive"\n',
+        ["pair[1]: addendum-form applies to profile cycloidal"],
+        id="addendum-form-of-a-lantern",
     ),
 ]
 
