@@ -114,7 +114,7 @@ from gearsvg.profiles.epicycloid import (
     short_arc,
 )
 from gearsvg.profiles.involute_spec import CURVE_FORMS, MAX_SEGMENTS, MIN_RELATIVE_TOLERANCE
-from gearsvg.profiles.period import CurvePiece, Period
+from gearsvg.profiles.period import CurvePiece, Diameters, Period
 from gearsvg.profiles.tooth import CURVE_TOLERANCE_MM
 
 __all__ = [
@@ -179,7 +179,7 @@ BS978_RATIOS = (3.0, 12.0)
 
 
 @dataclass(frozen=True)
-class CycloidalSpec:
+class CycloidalSpec(Diameters):
     """One gear of a BS 978-2 cycloidal pair: what its teeth are, how they are drawn, and the
     radii derived from them.
 
@@ -343,14 +343,6 @@ class CycloidalSpec:
         return self.module_mm * self.teeth / 2.0
 
     @property
-    def pitch_diameter_mm(self) -> float:
-        return 2.0 * self.pitch_radius_mm
-
-    @property
-    def circular_pitch_mm(self) -> float:
-        return math.pi * self.module_mm
-
-    @property
     def generating_radius_mm(self) -> float:
         """The exact addendum's generating circle: half the mate's pitch radius, m·z_mate/4."""
         return self.module_mm * self.mate_teeth / 4.0
@@ -403,14 +395,6 @@ class CycloidalSpec:
     @property
     def root_radius_mm(self) -> float:
         return self.pitch_radius_mm - self.dedendum_mm
-
-    @property
-    def tip_diameter_mm(self) -> float:
-        return 2.0 * self.tip_radius_mm
-
-    @property
-    def root_diameter_mm(self) -> float:
-        return 2.0 * self.root_radius_mm
 
     @property
     def half_angle(self) -> float:

@@ -20,6 +20,7 @@ from gearsvg.limits import EXTERNAL_PROPORTIONS, INTERNAL_PROPORTIONS, ISO53_RAC
 from gearsvg.numfmt import fmt_mm
 from gearsvg.profiles import fillet
 from gearsvg.profiles.involute import FITS, inv
+from gearsvg.profiles.period import Diameters
 from gearsvg.profiles.rackcut import largest_rack_tip
 
 __all__ = ["EXTERNAL_PROPORTIONS", "INTERNAL_PROPORTIONS", "InvoluteSpec"]
@@ -45,7 +46,7 @@ ROOTS = ("auto", "arc", "generated")
 
 
 @dataclass(frozen=True)
-class InvoluteSpec:
+class InvoluteSpec(Diameters):
     """One involute tooth system, external or internal (ring): what the teeth are and how they
     are drawn, and the radii derived from them.
 
@@ -246,24 +247,8 @@ class InvoluteSpec:
         return self.pitch_radius_mm - self.dedendum_mm + shift
 
     @property
-    def pitch_diameter_mm(self) -> float:
-        return 2.0 * self.pitch_radius_mm
-
-    @property
     def base_diameter_mm(self) -> float:
         return 2.0 * self.base_radius_mm
-
-    @property
-    def tip_diameter_mm(self) -> float:
-        return 2.0 * self.tip_radius_mm
-
-    @property
-    def root_diameter_mm(self) -> float:
-        return 2.0 * self.root_radius_mm
-
-    @property
-    def circular_pitch_mm(self) -> float:
-        return math.pi * self.module_mm
 
     @property
     def tooth_thickness_mm(self) -> float:

@@ -82,7 +82,7 @@ from gearsvg.profiles.epicycloid import (
     short_arc,
 )
 from gearsvg.profiles.involute_spec import CURVE_FORMS, MAX_SEGMENTS, MIN_RELATIVE_TOLERANCE
-from gearsvg.profiles.period import CurvePiece, Period
+from gearsvg.profiles.period import CurvePiece, Diameters, Period
 from gearsvg.profiles.tooth import CURVE_TOLERANCE_MM
 
 __all__ = [
@@ -110,7 +110,7 @@ DEFAULT_BACKLASH = DEFAULT_BACKLASH_PER_MODULE
 
 
 @dataclass(frozen=True)
-class LanternSpec:
+class LanternSpec(Diameters):
     """A wheel of ``teeth`` driving a lantern of ``pins``: their sizes and how the wheel is drawn."""
 
     module_mm: float
@@ -379,25 +379,9 @@ class LanternSpec:
             return TOLERANCE_PER_MODULE * self.module_mm
         return CURVE_TOLERANCE_MM
 
-    @property
-    def pitch_diameter_mm(self) -> float:
-        return 2.0 * self.pitch_radius_mm
-
-    @property
-    def tip_diameter_mm(self) -> float:
-        return 2.0 * self.tip_radius_mm
-
-    @property
-    def root_diameter_mm(self) -> float:
-        return 2.0 * self.root_radius_mm
-
-    @property
-    def circular_pitch_mm(self) -> float:
-        return math.pi * self.module_mm
-
 
 @dataclass(frozen=True)
-class LanternDisc:
+class LanternDisc(Diameters):
     """The lantern itself, as one of its discs: a disc of radius r_L + D with ``pins`` holes of
     the pin diameter D on its pitch circle r_L, the first on +x (its "teeth" are the pins).
 
@@ -434,22 +418,6 @@ class LanternDisc:
     @property
     def root_radius_mm(self) -> float:
         return self.pitch_radius_mm - self.wheel.pin_radius_mm
-
-    @property
-    def pitch_diameter_mm(self) -> float:
-        return 2.0 * self.pitch_radius_mm
-
-    @property
-    def tip_diameter_mm(self) -> float:
-        return 2.0 * self.tip_radius_mm
-
-    @property
-    def root_diameter_mm(self) -> float:
-        return 2.0 * self.root_radius_mm
-
-    @property
-    def circular_pitch_mm(self) -> float:
-        return math.pi * self.module_mm
 
 
 def lantern_disc_period(disc: LanternDisc, offset_mm: float = 0.0) -> Period:

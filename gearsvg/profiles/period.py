@@ -9,12 +9,13 @@ stands for, so that accuracy reports and tests can measure the drawn curve again
 
 from __future__ import annotations
 
-from typing import NamedTuple
+import math
+from typing import NamedTuple, Protocol
 
 from gearsvg.geometry import Segment
 from gearsvg.geometry.fitting import ExactCurve
 
-__all__ = ["CurvePiece", "Period"]
+__all__ = ["CurvePiece", "Diameters", "Period"]
 
 
 class CurvePiece(NamedTuple):
@@ -33,3 +34,35 @@ class Period(NamedTuple):
     segments: tuple[Segment, ...]
     pitch_angle: float
     pieces: tuple[CurvePiece, ...]
+
+
+class _Radii(Protocol):
+    @property
+    def module_mm(self) -> float: ...
+    @property
+    def pitch_radius_mm(self) -> float: ...
+    @property
+    def tip_radius_mm(self) -> float: ...
+    @property
+    def root_radius_mm(self) -> float: ...
+
+
+class Diameters:
+    """What every tooth system derives alike from its module and radii: d = 2r for the pitch,
+    tip and root circles, and the circular pitch p = π·m."""
+
+    @property
+    def pitch_diameter_mm(self: _Radii) -> float:
+        return 2.0 * self.pitch_radius_mm
+
+    @property
+    def tip_diameter_mm(self: _Radii) -> float:
+        return 2.0 * self.tip_radius_mm
+
+    @property
+    def root_diameter_mm(self: _Radii) -> float:
+        return 2.0 * self.root_radius_mm
+
+    @property
+    def circular_pitch_mm(self: _Radii) -> float:
+        return math.pi * self.module_mm
