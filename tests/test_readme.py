@@ -71,6 +71,34 @@ def test_readme_command_runs(command: str, tmp_path: Path) -> None:
     assert r.returncode == 0, r.stderr.decode()
 
 
+def prose_commands() -> list[str]:
+    """The ``gearsvg …`` code spans of the README's prose, outside its shell blocks, that are
+    whole commands: no placeholder (FILE.toml, N, COMMAND), no redirection, and none of the
+    Performance table's 1000 to 10000 teeth (the benchmark draws those)."""
+    prose = re.sub(r"```.*?```", "", README, flags=re.S)
+    out = []
+    for span in re.findall(r"`(gearsvg [^`\n]+)`", prose):
+        if re.search(r"\b[A-Z]+\b|>|\[", span) or re.search(r"-z (1000|3000|10000) ", span):
+            continue
+        if span not in out:
+            out.append(span)
+    return out
+
+
+@pytest.mark.parametrize("command", prose_commands())
+def test_readme_prose_command_gives_a_clean_answer(command: str, tmp_path: Path) -> None:
+    """Each command quoted in the prose runs to a clean end: it draws, prints, or refuses in one
+    line (some are quoted as refusals, some as fragments of a command); none crashes.  `gear
+    --profile cycloidal` once failed with an internal error that no shell block ran into."""
+    from tests.conftest import run
+
+    r = run(*shlex.split(command)[1:], cwd=tmp_path)
+    assert r.code in (0, 1, 2), r.err
+    assert "internal error" not in r.err and "Traceback" not in r.err
+    if r.code:
+        assert len(r.err.strip().splitlines()) == 1, r.err
+
+
 def test_readme_pictures_exist_and_their_commands_are_cases() -> None:
     cases = (ROOT / "samples" / "cases.txt").read_text(encoding="utf-8")
     pictures = re.findall(r"!\[[^]]*\]\(samples/([\w-]+)\.svg\) \| `gearsvg ([^`]*)`", README)
