@@ -555,6 +555,15 @@ REFUSALS = [
 ]
 
 
+REFUSALS += [
+    pytest.param(
+        ["gear", "--profile", "cycloidal", "-m", "1", "-z", "8", "--mate", "60", "--role", "wheel"],
+        "role wheel: the wheel of 8 teeth is smaller than its pinion of 60 leaves (ratio 0.1333)",
+        id="wheel-smaller-than-its-pinion",
+    ),
+]
+
+
 @pytest.mark.parametrize(("args", "message"), REFUSALS)
 def test_options_of_another_system_are_refused(tmp_path: Path, args: list[str], message: str) -> None:
     """Exit 2, one line naming the option, and no file."""
@@ -667,3 +676,34 @@ def test_holes_and_spokes_are_cut(args: list[str], contours: int, fmt: str) -> N
         for q in polys[i + 1 :]:
             if body not in (p, q):
                 assert p.distance(q) > 0.1
+
+
+EVERY_ROLE = [
+    ["gear", "--profile", "cycloidal", "-m", "0.8", "-z", "8", "--mate", "60", "--role", "pinion"],
+    ["gear", "--profile", "cycloidal", "-m", "1", "-z", "20", "--mate", "20"],
+    ["gear", "--profile", "cycloidal", "-m", "1", "-z", "60", "--mate", "8", "--role", "pinion"],
+    ["gear", "--profile", "lantern", "-m", "1", "-z", "8", "--mate", "40", "--role", "wheel"],
+    ["gear", "--profile", "lantern", "-m", "1", "-z", "40", "--mate", "8", "--role", "pinion"],
+    ["pair", "--profile", "cycloidal", "-m", "0.8", "-z", "8", "--mate", "60"],
+    ["pair", "--profile", "cycloidal", "-m", "1", "-z", "20", "--mate", "20"],
+    ["pair", "--profile", "lantern", "-m", "1", "-z", "8", "--mate", "40"],
+    ["info", "--profile", "lantern", "-m", "1", "-z", "8", "--mate", "40"],
+    ["info", "--profile", "cycloidal", "-m", "1", "-z", "8", "--mate", "60", "--json"],
+    ["accuracy", "--profile", "lantern", "-m", "1", "-z", "8", "--mate", "40"],
+    ["accuracy", "--profile", "cycloidal", "-m", "1", "-z", "8", "--mate", "60", "--json"],
+]
+
+
+@pytest.mark.parametrize(
+    "args", EVERY_ROLE, ids=lambda a: "-".join([a[0], a[2], a[6], a[8], *a[10:]]).replace("--", "")
+)
+def test_every_role_ends_cleanly(tmp_path: Path, args: list[str]) -> None:
+    """Any role for any counts (a pinion with more leaves than its wheel, a lantern disc in
+    accuracy): a drawing, a report or a one-line refusal, never an internal error (an 8-tooth
+    wheel for 60 leaves once failed an assertion, a lantern disc's accuracy an attribute)."""
+    out = ["-o", "x.svg"] if args[0] in ("gear", "pair") else []
+    r = run(*args, *out, cwd=tmp_path)
+    assert r.code in (0, 1, 2)
+    assert "internal error" not in r.err and "Traceback" not in r.err
+    if r.code:
+        assert len(r.err.strip().splitlines()) == 1

@@ -39,8 +39,8 @@ def pointed_addendum_factor(leaves: float, ratio: float) -> float:
     pinion's pitch radius), half tooth angle π/(4R).  Sparks's iteration solves the same
     condition (see the module docstring); tests/test_cycloid.py checks the two agree.
     """
-    if not (leaves > 0.0 and ratio > 0.0):
-        raise ValueError(f"leaves {fmt_mm(leaves)} and ratio {fmt_mm(ratio)} must be positive")
+    if not (leaves > 0.0 and ratio >= 1.0):
+        raise ValueError(f"leaves {fmt_mm(leaves)} must be positive and ratio {fmt_mm(ratio)} at least 1")
     big = ratio * leaves / 2.0
     curve = Epicycloid(big, leaves / 4.0, -math.pi / (4.0 * big))
     t = pointed_parameter(curve)

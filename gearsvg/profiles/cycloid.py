@@ -244,6 +244,15 @@ class CycloidalSpec(Diameters):
             check_range("backlash", self.backlash_mm)
         if self.tolerance_mm is not None:
             check_range("tolerance", self.tolerance_mm)
+        if self.ratio < 1.0:
+            # A wheel smaller than its pinion: its generating circle (half the pinion's pitch
+            # radius) would be larger than the wheel, whose epicycloid then wraps past the next
+            # tooth before its flanks meet.  The gear with more teeth is the wheel.
+            raise ValueError(
+                f"role {self.role}: the wheel of {self.wheel_teeth} teeth is smaller than its pinion of "
+                f"{self.leaves} leaves (ratio {fmt_mm(self.ratio)}); a cycloidal wheel has at least as "
+                "many teeth as its pinion has leaves: swap the roles"
+            )
         f, fr = addendum_factor(self.leaves, self.ratio)
         object.__setattr__(self, "f", f)
         object.__setattr__(self, "fr", fr)

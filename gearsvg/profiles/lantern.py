@@ -408,6 +408,11 @@ class LanternDisc(Diameters):
         return self.wheel.tolerance_mm
 
     @property
+    def curve_tolerance_mm(self) -> float:
+        """The pair's drawing tolerance (the disc's circles are exact: nothing is fitted)."""
+        return self.wheel.curve_tolerance_mm
+
+    @property
     def pitch_radius_mm(self) -> float:
         return self.wheel.lantern_pitch_radius_mm
 
