@@ -51,3 +51,17 @@ def test_the_cycle_check_finds_a_cycle() -> None:
     g.add_import(importer="pkg.b", imported="pkg.a")
     g.add_import(importer="pkg.c", imported="pkg.a")
     assert cycles(g) == [("pkg.a", "pkg.b", "pkg.a"), ("pkg.b", "pkg.a", "pkg.b")]
+
+
+#: Issue 13: no file of the package or of its tests is longer than this.
+MAX_FILE_LINES = 700
+
+
+def test_no_file_is_longer_than_700_lines() -> None:
+    files = sorted([*(ROOT / "gearsvg").rglob("*.py"), *(ROOT / "tests").rglob("*.py")])
+    long = {
+        str(f.relative_to(ROOT)): n
+        for f in files
+        if (n := len(f.read_text(encoding="utf-8").splitlines())) > MAX_FILE_LINES
+    }
+    assert len(files) > 100 and long == {}
