@@ -25,6 +25,7 @@ __all__ = [
     "output_decimals",
     "quantize",
     "rounding_bound_mm",
+    "straight_when_written",
     "tolerance_decimals",
     "units",
 ]
@@ -35,6 +36,14 @@ DEFAULT_DECIMALS = 5
 #: Decimals of a DXF polyline bulge, tan(sweep/4): 1e-10 of a bulge moves an arc's midpoint by
 #: well under 1 nm on any drawable radius.
 BULGE_DECIMALS = 10
+
+
+def straight_when_written(chord_mm: float, decimals: int) -> bool:
+    """Whether an arc of this chord is written as a straight line: its chord is under one unit
+    of the last decimal, so its rounded ends may coincide.  A reader then has an arc from a
+    point to itself (svgelements makes NaN of it; SVG omits it; a DXF bulge has no chord); its
+    sagitta c²/(8r) is far below that unit on any radius that it could be cut on."""
+    return chord_mm < 10.0**-decimals
 
 
 def fmt(x: float, decimals: int = DEFAULT_DECIMALS) -> str:

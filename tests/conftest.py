@@ -68,8 +68,9 @@ def examples_per_property(max_examples: int) -> dict[str, int]:
 
     Drawings of several parts take longer each (the tool's own mesh check, two files, dense
     read-back), so racks get two fifths, pairs and planetary sets three twentieths; most drawn
-    option sets are refused in milliseconds, so the refusals get five times as many.  In the
-    ci profile: gear 40, rack 16, pair 6, planetary 6, refusals 200.
+    option sets are refused in milliseconds, so the refusals get five times as many; cycloidal
+    and lantern gears (tests/test_properties_profiles.py) half.  In the ci profile: gear 40,
+    rack 16, pair 6, planetary 6, refusals 200, profiles 20.
     """
     few = max(1, max_examples // 5)
     return {
@@ -78,6 +79,7 @@ def examples_per_property(max_examples: int) -> dict[str, int]:
         "pair": max(1, few * 3 // 4),
         "planetary": max(1, few * 3 // 4),
         "refusals": max_examples * 5,
+        "profiles": max(1, max_examples // 2),
     }
 
 

@@ -113,3 +113,16 @@ def test_fmt_units_of_sums() -> None:
     assert fmt_units(-5, 3) == "-0.005"
     assert fmt_units(0, 0) == "0"
     assert fmt_units(120, 1) == "12"
+
+
+@pytest.mark.parametrize(
+    ("chord", "decimals", "straight"),
+    [(9.99e-6, 5, True), (1e-5, 5, False), (9.99e-10, 9, True), (2e-9, 9, False)],
+    ids=["under-5", "at-5", "under-9", "over-9"],
+)
+def test_an_arc_is_straight_when_its_chord_is_under_one_unit(
+    chord: float, decimals: int, straight: bool
+) -> None:
+    from gearsvg.numfmt import straight_when_written
+
+    assert straight_when_written(chord, decimals) is straight

@@ -173,3 +173,22 @@ def test_path_data_spliced_in_is_what_svgwrite_writes(spec: GearSpec) -> None:
     if drawing.marks:
         dwg.add(marks_group(dwg, drawing, options, sw))
     assert to_svg(drawing, options) == xml_bytes(dwg.tostring())
+
+
+@pytest.mark.parametrize("chord", [4e-6, 9.9e-6], ids=["0.4-unit", "0.99-unit"])
+def test_an_arc_shorter_than_the_last_decimal_is_written_as_a_line(chord: float) -> None:
+    """An arc whose chord is under 10^-decimals may have its rounded ends on one point, which
+    readers cannot draw (svgelements makes NaN of it): it is written as a line."""
+    import svgelements
+
+    from gearsvg.geometry import Arc, Contour, Line, Vec
+    from gearsvg.writers.svg import path_data
+
+    a, b = Vec(1.0, 0.0), Vec(1.0 - 1e-12, chord)
+    tiny = Arc.between(a, b, Vec(1.0 - 0.0625, 0.0), 0.0625, ccw=True)
+    contour = Contour((Line(Vec(0.0, 0.0), a), tiny, Line(b, Vec(0.0, 0.0))), "CUT")
+    d = path_data(contour, 5)
+    assert " A " not in d
+    path = svgelements.Path(d)
+    points = [path.point(t) for t in (0.0, 0.3, 0.6, 1.0)]
+    assert all(math.isfinite(p.x) and math.isfinite(p.y) for p in points)

@@ -21,7 +21,7 @@ import math
 from typing import Any, NamedTuple
 
 from gearsvg.geometry import Arc, Contour, Cubic, Drawing, Line, MarkCircle, MarkLine, MarkText, Vec
-from gearsvg.numfmt import BULGE_DECIMALS, DEFAULT_DECIMALS, quantize
+from gearsvg.numfmt import BULGE_DECIMALS, DEFAULT_DECIMALS, quantize, straight_when_written
 from gearsvg.writers import full_circle
 
 __all__ = ["DxfOptions", "flatten_cubic", "polyline_vertices", "to_dxf"]
@@ -131,7 +131,8 @@ def polyline_vertices(contour: Contour, options: DxfOptions) -> list[tuple[float
             append((quantize(seg.start.x, p), quantize(seg.start.y, p), 0.0))
         else:
             assert isinstance(seg, Arc)
-            bulge = quantize(math.tan(seg.sweep / 4.0), BULGE_DECIMALS)
+            straight = straight_when_written((seg.end - seg.start).norm(), p)
+            bulge = 0.0 if straight else quantize(math.tan(seg.sweep / 4.0), BULGE_DECIMALS)
             append((quantize(seg.start.x, p), quantize(seg.start.y, p), bulge))
     return verts
 

@@ -12,7 +12,7 @@ from operator import itemgetter
 from typing import Any, NamedTuple
 
 from gearsvg.geometry import Arc, Contour, Cubic, Drawing, Line, MarkCircle, MarkLine, MarkText, Pattern, Vec
-from gearsvg.numfmt import DEFAULT_DECIMALS, fmt, fmt_many, fmt_units, units
+from gearsvg.numfmt import DEFAULT_DECIMALS, fmt, fmt_many, fmt_units, straight_when_written, units
 from gearsvg.writers import full_circle
 
 __all__ = ["PathSlots", "SvgOptions", "marks_group", "page_document", "path_data", "to_svg", "xml_bytes"]
@@ -122,7 +122,7 @@ def path_data(contour: Contour, precision: int = DEFAULT_DECIMALS) -> str:
             _, (x1, y1), (x2, y2), (x3, y3) = seg  # type: ignore[misc]
             pieces.append("C %s %s %s %s %s %s")
             nums += (x1, -y1, x2, -y2, x3, -y3)
-        elif kind is Line:
+        elif kind is Line or straight_when_written((seg.end - seg.start).norm(), precision):
             end = seg.end
             pieces.append("L %s %s")
             nums += (end.x, -end.y)
@@ -172,7 +172,7 @@ def _pattern_path_data(pattern: Pattern, precision: int) -> str:
         if type(seg) is Cubic:
             pieces.append("C %s %s %s %s %s %s")
             idx = [starts[i] + 1, starts[i] + 2, end]
-        elif type(seg) is Line:
+        elif type(seg) is Line or straight_when_written((seg.end - seg.start).norm(), precision):
             pieces.append("L %s %s")
             idx = [end]
         else:
