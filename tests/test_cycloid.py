@@ -443,3 +443,29 @@ def test_kerf_larger_than_the_root_round_is_refused() -> None:
     spec = CycloidalSpec(1.0, 60, 8)
     with pytest.raises(GeometryError, match=r"kerf 1\.6 mm needs root rounds larger than half of it"):
         cycloid_period(spec, 0.8)
+
+
+@pytest.mark.parametrize("d", [0.025, 0.0625], ids=["kerf-0.05", "kerf-0.125"])
+def test_an_ogive_leaning_out_at_the_pitch_point_is_offset_without_a_loop(d: float) -> None:
+    """85/30 as an ogive: the arc of radius fr·m through P and the tip leaves P leaning out past
+    the radial flank (a concave corner), so the offset line and the offset ogive cross; they
+    end where they meet, instead of being joined by an arc about P that turns back on itself
+    (found by tests/test_properties_profiles.py)."""
+    from shapely.geometry import LineString
+
+    spec = CycloidalSpec(1.0, 85, 30, "wheel", "ogive")
+    p, oc, rho = spec.pitch_point, spec.ogive_centre, spec.tip_arc_radius_mm
+    u = Vec(p.x, p.y) * (1.0 / p.norm())
+    assert u.cross(Vec(oc.y - p.y, p.x - oc.x)) < 0.0  # the ogive leans out: a concave corner
+    period = cycloid_period(spec, d)
+    pts = [seg.point(i / 32) for seg in period.segments for i in range(32)] + [period.segments[-1].end]
+    assert LineString([(q.x, q.y) for q in pts]).is_simple
+    # The radial line, moved d into the space, ends on the ogive's offset circle, which the
+    # next arc follows from there.
+    line = next(s for s in period.segments if isinstance(s, Line) and s.start.norm() < p.norm())
+    arc = period.segments[period.segments.index(line) + 1]
+    assert isinstance(arc, Arc)
+    assert (arc.center - oc).norm() < 1e-12 and arc.radius == pytest.approx(rho + d, abs=1e-12)
+    assert (line.end - oc).norm() == pytest.approx(rho + d, abs=1e-9)
+    beta = spec.half_angle
+    assert line.end.x * math.sin(beta) + line.end.y * math.cos(beta) == pytest.approx(-d, abs=1e-12)

@@ -184,5 +184,8 @@ def check_profile_gear(case: ProfileCase) -> None:
 # A 21-leaf pinion's round top with kerf: corner arcs 1e-5 mm long, whose rounded ends met
 # (svgelements read a NaN); written as lines now (gearsvg.numfmt.straight_when_written).
 @example(ProfileCase("cycloidal", 1.0, 21, 63, kerf=0.125))
+# An 85/30 ogive leans out past the radial flank at the pitch point: with kerf, its offset
+# looped back on itself (an arc about P joining offsets that cross).
+@example(ProfileCase("cycloidal", 1.0, 85, 30, role="wheel", form="ogive", kerf=0.125))
 def test_every_cycloidal_and_lantern_gear_is_sound(case: ProfileCase) -> None:
     check_profile_gear(case)

@@ -561,6 +561,17 @@ def cycloid_warnings(spec: CycloidalSpec, driving: bool | None = None) -> tuple[
     return tuple(out)
 
 
+def _line_meets_circle(a: Vec, u: Vec, centre: Vec, radius: float, near: Vec) -> Vec:
+    """Where the line a + s·u (u a unit vector) meets the circle, at the crossing nearer to
+    ``near``: s² + 2s·u·w + |w|² − r² = 0, w = a − centre."""
+    w = a - centre
+    b = u.dot(w)
+    root = math.sqrt(max(b * b - w.dot(w) + radius * radius, 0.0))
+    s_near = (near - a).dot(u)
+    s = min((-b - root, -b + root), key=lambda x: abs(x - s_near))
+    return a + u * s
+
+
 def _check_offset(spec: CycloidalSpec, d: float) -> None:
     if d < 0.0 or not math.isfinite(d):
         raise ValueError(f"offset {d!r} must be zero or positive (half the kerf)")
@@ -614,10 +625,18 @@ def _period(spec: CycloidalSpec, d: float) -> Period:
         out_p = (p - oc) * (d / rho_a)
         out_t = (tip - oc) * (d / rho_a)
         start = p + n * d
-        half.append(Line(low, start))
-        if d > 0.0:
-            half.append(short_arc(start, p + out_p, p, d))
-            start = p + out_p
+        # The ogive's tangent at P, the way the profile runs (CCW about its centre), turns left
+        # of the radial line's u at a convex corner, where the offsets are joined by an arc of
+        # radius d about P; it turns right where the ogive leans out past the radial (85/30),
+        # and there the offsets cross: each ends where they meet.
+        if d > 0.0 and u.cross(Vec(oc.y - p.y, p.x - oc.x)) <= 0.0:
+            start = _line_meets_circle(low, u, oc, rho_a + d, p)
+            half.append(Line(low, start))
+        else:
+            half.append(Line(low, start))
+            if d > 0.0:
+                half.append(short_arc(start, p + out_p, p, d))
+                start = p + out_p
         end = tip + out_t if d > 0.0 else tip
         half.append(Arc.between(start, end, oc, rho_a + d, ccw=True))
         if d > 0.0:
