@@ -187,5 +187,8 @@ def check_profile_gear(case: ProfileCase) -> None:
 # An 85/30 ogive leans out past the radial flank at the pitch point: with kerf, its offset
 # looped back on itself (an arc about P joining offsets that cross).
 @example(ProfileCase("cycloidal", 1.0, 85, 30, role="wheel", form="ogive", kerf=0.125))
+# A 29-leaf pinion's round top with kerf: its tip corners round to no length; the DXF polyline
+# had two neighbouring vertices on one point.
+@example(ProfileCase("cycloidal", 1.0, 29, 87, kerf=0.062))
 def test_every_cycloidal_and_lantern_gear_is_sound(case: ProfileCase) -> None:
     check_profile_gear(case)

@@ -202,3 +202,22 @@ def test_flattening_is_the_plain_recursive_halving() -> None:
     deep = Cubic(Vec(0.0, 0.0), Vec(300.0, 900.0), Vec(600.0, -900.0), Vec(900.0, 0.0))
     assert flatten_cubic(deep, 1e-9) == reference(deep, 1e-9)  # stops at MAX_DEPTH
     assert len(flatten_cubic(deep, 1e-9)) > 2 ** (MAX_DEPTH - 1)
+
+
+@pytest.mark.parametrize("chord", [0.0, 4e-6], ids=["no-length", "under-one-unit"])
+def test_no_two_neighbouring_vertices_are_the_same_point(chord: float) -> None:
+    """A corner arc shorter than the rounding, between a line and an arc: its rounded ends are
+    one point, so the polyline drops its vertex rather than write a segment of no length (which
+    shapely reads as the ring touching itself)."""
+    from gearsvg.geometry import Arc, Contour, Line, Vec
+    from gearsvg.writers.dxf import DxfOptions, polyline_vertices
+
+    a, b = Vec(1.0, 0.0), Vec(1.0 - 1e-12, chord)
+    tiny = Arc.between(a, b, Vec(1.0 - 0.0625, 0.0), 0.0625, ccw=True) if chord else Line(a, b)
+    contour = Contour(
+        (Line(Vec(0.0, 0.0), a), tiny, Line(b, Vec(0.5, 0.5)), Line(Vec(0.5, 0.5), Vec(0.0, 0.0))), "CUT"
+    )
+    verts = polyline_vertices(contour, DxfOptions(precision=5))
+    points = [(x, y) for x, y, _ in verts]
+    assert len(set(points)) == len(points) == 3
+    assert all(bulge == 0.0 for _, _, bulge in verts)

@@ -116,7 +116,12 @@ def _flatten_xy(c: Cubic, tolerance_mm: float) -> list[tuple[float, float]]:
 
 
 def polyline_vertices(contour: Contour, options: DxfOptions) -> list[tuple[float, float, float]]:
-    """(x, y, bulge) of the closed polyline for one contour; each vertex starts a segment."""
+    """(x, y, bulge) of the closed polyline for one contour; each vertex starts a segment.
+
+    A segment shorter than the rounding (a kerf's corner where two curves meet nearly
+    tangentially) can round to no length at all: its vertex is then dropped, so that no two
+    neighbouring vertices are the same point.
+    """
     p = options.precision
     tol = options.chord_tolerance_mm
     verts: list[tuple[float, float, float]] = []
@@ -125,15 +130,25 @@ def polyline_vertices(contour: Contour, options: DxfOptions) -> list[tuple[float
         kind = type(seg)
         if kind is Cubic:
             assert isinstance(seg, Cubic)
-            for x, y in _flatten_xy(seg, tol):
+            points = _flatten_xy(seg, tol)
+            x, y = quantize(points[0][0], p), quantize(points[0][1], p)
+            if verts and verts[-1][0] == x and verts[-1][1] == y:
+                verts.pop()  # the segment from the last vertex had no length
+            for x, y in points:
                 append((quantize(x, p), quantize(y, p), 0.0))
-        elif kind is Line:
-            append((quantize(seg.start.x, p), quantize(seg.start.y, p), 0.0))
         else:
-            assert isinstance(seg, Arc)
-            straight = straight_when_written((seg.end - seg.start).norm(), p)
-            bulge = 0.0 if straight else quantize(math.tan(seg.sweep / 4.0), BULGE_DECIMALS)
-            append((quantize(seg.start.x, p), quantize(seg.start.y, p), bulge))
+            x, y = quantize(seg.start.x, p), quantize(seg.start.y, p)
+            if kind is Line or straight_when_written((seg.end - seg.start).norm(), p):
+                bulge = 0.0
+            else:
+                assert isinstance(seg, Arc)
+                bulge = quantize(math.tan(seg.sweep / 4.0), BULGE_DECIMALS)
+            if verts and verts[-1][0] == x and verts[-1][1] == y:
+                verts[-1] = (x, y, bulge)  # the segment from the last vertex had no length
+            else:
+                append((x, y, bulge))
+    while len(verts) > 1 and verts[-1][:2] == verts[0][:2]:
+        verts.pop()
     return verts
 
 
