@@ -14,6 +14,7 @@ from shapely.geometry import Polygon
 from gearsvg.errors import GeometryError
 from gearsvg.geometry import Arc, Line, Vec, rotation
 from gearsvg.profiles.cycloid import (
+    NEGLIGIBLE_CORNER,
     CycloidalSpec,
     addendum_factor,
     cycloid_pair,
@@ -319,7 +320,10 @@ def test_period_closes_and_spans_root_to_tip(kw: dict[str, object], d: float) ->
     assert segs[-1].end.norm() == pytest.approx(segs[0].start.norm(), rel=1e-15)
     lo, hi = radii(segs)
     assert lo == pytest.approx(spec.root_radius_mm + d, abs=1e-9)
-    assert hi == pytest.approx(spec.tip_radius_mm + d, abs=1e-9)
+    # A kerf corner whose arc would stand off less than NEGLIGIBLE_CORNER of the tolerance is
+    # left out, the offsets meeting: a round top's tip then lies that much farther out at most.
+    corner = NEGLIGIBLE_CORNER * spec.curve_tolerance_mm if d else 0.0
+    assert spec.tip_radius_mm + d - 1e-9 <= hi <= spec.tip_radius_mm + d + corner + 1e-9
     # CCW: the polar angle never runs backwards by more than a hair along the period.
     angles = [math.atan2(s.point(i / 8).y, s.point(i / 8).x) for s in segs for i in range(9)]
     assert min(b - a for a, b in itertools.pairwise(angles)) > -0.2
@@ -469,3 +473,26 @@ def test_an_ogive_leaning_out_at_the_pitch_point_is_offset_without_a_loop(d: flo
     assert (line.end - oc).norm() == pytest.approx(rho + d, abs=1e-9)
     beta = spec.half_angle
     assert line.end.x * math.sin(beta) + line.end.y * math.cos(beta) == pytest.approx(-d, abs=1e-12)
+
+
+@pytest.mark.parametrize(
+    ("m", "leaves", "wheel", "d"),
+    [(0.6732, 10, 30, 0.010435), (1.0, 21, 63, 0.0625), (1.0, 29, 87, 0.031)],
+    ids=["10-leaves", "21-leaves", "29-leaves"],
+)
+def test_a_round_top_with_kerf_has_no_corner_shorter_than_the_rounding(
+    m: float, leaves: int, wheel: int, d: float
+) -> None:
+    """A round top (profile A) meets its mirror image at the tip, and the radial flank at P,
+    almost tangentially: the arcs of radius d that would join the offsets there are a few
+    nanometres to micrometres long, and rounded they made spikes and points of no length (found
+    by tests/test_properties_profiles.py).  There the offsets meet instead: no segment is under
+    1e-4·m, and the top ends on the axis on the offset circle."""
+    spec = CycloidalSpec(m, leaves, wheel, "pinion")
+    assert spec.profile.form == "round"
+    period = cycloid_period(spec, d)
+    assert min((s.end - s.start).norm() for s in period.segments) > 1e-4 * m
+    oc, rho = spec.ogive_centre, spec.tip_arc_radius_mm
+    tip = max((s.end for s in period.segments), key=lambda q: q.norm())
+    assert tip.y == 0.0
+    assert (tip - oc).norm() == pytest.approx(rho + d, abs=1e-12)

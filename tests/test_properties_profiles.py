@@ -190,5 +190,7 @@ def check_profile_gear(case: ProfileCase) -> None:
 # A 29-leaf pinion's round top with kerf: its tip corners round to no length; the DXF polyline
 # had two neighbouring vertices on one point.
 @example(ProfileCase("cycloidal", 1.0, 29, 87, kerf=0.062))
+# A 10-leaf round top with kerf: its tip corners, 5 nm long, rounded to a spike.
+@example(ProfileCase("cycloidal", 0.6732, 10, 30, kerf=0.02087))
 def test_every_cycloidal_and_lantern_gear_is_sound(case: ProfileCase) -> None:
     check_profile_gear(case)

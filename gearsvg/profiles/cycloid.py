@@ -90,7 +90,7 @@ from gearsvg.errors import GeometryError
 from gearsvg.geometry import Arc, Line, Segment, Vec, polar
 from gearsvg.geometry.fitting import fit_exact
 from gearsvg.limits import check_range
-from gearsvg.numfmt import fmt_mm
+from gearsvg.numfmt import ROUNDING_SHARE, fmt_mm
 from gearsvg.profiles.bs978 import (
     OGIVE_RADIUS,
     PINION_PROFILES,
@@ -561,6 +561,12 @@ def cycloid_warnings(spec: CycloidalSpec, driving: bool | None = None) -> tuple[
     return tuple(out)
 
 
+#: A kerf corner whose joining arc would stand off the offsets' meeting point by at most this
+#: share of the curve tolerance is left out, the offsets meeting instead: that is the share
+#: the output's rounding may take (gearsvg.numfmt.ROUNDING_SHARE).
+NEGLIGIBLE_CORNER = ROUNDING_SHARE
+
+
 def _line_meets_circle(a: Vec, u: Vec, centre: Vec, radius: float, near: Vec) -> Vec:
     """Where the line a + s·u (u a unit vector) meets the circle, at the crossing nearer to
     ``near``: s² + 2s·u·w + |w|² − r² = 0, w = a − centre."""
@@ -625,11 +631,16 @@ def _period(spec: CycloidalSpec, d: float) -> Period:
         out_p = (p - oc) * (d / rho_a)
         out_t = (tip - oc) * (d / rho_a)
         start = p + n * d
-        # The ogive's tangent at P, the way the profile runs (CCW about its centre), turns left
-        # of the radial line's u at a convex corner, where the offsets are joined by an arc of
-        # radius d about P; it turns right where the ogive leans out past the radial (85/30),
-        # and there the offsets cross: each ends where they meet.
-        if d > 0.0 and u.cross(Vec(oc.y - p.y, p.x - oc.x)) <= 0.0:
+        # Kerf's corners.  At a convex corner the offsets are joined by an arc of radius d about
+        # it; where that arc would stand off the offsets' meeting point by less than
+        # NEGLIGIBLE_CORNER of the tolerance (a round top meeting its mirror image almost
+        # tangentially), or at a concave corner (an ogive leaving P leaning out past the radial
+        # flank, as 85/30's does), the offsets end where they meet: an arc shorter than the
+        # output's rounding would round to a spike.
+        limit = NEGLIGIBLE_CORNER * spec.curve_tolerance_mm
+        along = Vec(oc.y - p.y, p.x - oc.x)  # the ogive's direction at P, CCW about its centre
+        turn_p = math.atan2(u.cross(along), u.dot(along))  # > 0: a convex corner
+        if d > 0.0 and (turn_p <= 0.0 or d * (1.0 - math.cos(turn_p / 2.0)) <= limit):
             start = _line_meets_circle(low, u, oc, rho_a + d, p)
             half.append(Line(low, start))
         else:
@@ -638,9 +649,14 @@ def _period(spec: CycloidalSpec, d: float) -> Period:
                 half.append(short_arc(start, p + out_p, p, d))
                 start = p + out_p
         end = tip + out_t if d > 0.0 else tip
-        half.append(Arc.between(start, end, oc, rho_a + d, ccw=True))
-        if d > 0.0:
-            half.append(short_arc(end, Vec(ra + d, 0.0), tip, d))
+        turn_t = math.atan2(oc.y, ra - oc.x)  # half the tip's corner: (tip − oc) below the axis
+        if d > 0.0 and d * (1.0 - math.cos(turn_t)) <= limit:
+            end = Vec(oc.x + math.sqrt((rho_a + d) ** 2 - oc.y**2), 0.0)
+            half.append(Arc.between(start, end, oc, rho_a + d, ccw=True))
+        else:
+            half.append(Arc.between(start, end, oc, rho_a + d, ccw=True))
+            if d > 0.0:
+                half.append(short_arc(end, Vec(ra + d, 0.0), tip, d))
     for i in range(1, len(half)):
         half[i] = half[i].with_ends(half[i - 1].end, half[i].end)
     segs, upper = assemble(half, spec.teeth, ra + d, tiny)
