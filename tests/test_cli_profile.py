@@ -20,6 +20,7 @@ from __future__ import annotations
 
 import math
 import re
+import shlex
 import subprocess
 import xml.etree.ElementTree as ET
 from pathlib import Path
@@ -486,84 +487,22 @@ def test_one_real_process_writes_what_the_library_does(tmp_path: Path) -> None:
 
 HUBS = [
     pytest.param(
-        [
-            "--profile",
-            "cycloidal",
-            "-m",
-            "1",
-            "-z",
-            "60",
-            "--mate",
-            "8",
-            "--holes",
-            "4",
-            "--hole-diameter",
-            "3",
-            "--hole-circle",
-            "20",
-        ],
+        shlex.split("--profile cycloidal -m 1 -z 60 --mate 8 --holes 4 --hole-diameter 3 --hole-circle 20"),
         4 + 2,
         id="cycloid-holes",
     ),
     pytest.param(
-        [
-            "--profile",
-            "cycloidal",
-            "-m",
-            "1",
-            "-z",
-            "60",
-            "--mate",
-            "8",
-            "--spokes",
-            "5",
-            "--hub",
-            "14",
-            "--rim",
-            "6",
-        ],
+        shlex.split("--profile cycloidal -m 1 -z 60 --mate 8 --spokes 5 --hub 14 --rim 6"),
         5 + 2,
         id="cycloid-spokes",
     ),
     pytest.param(
-        [
-            "--profile",
-            "lantern",
-            "-m",
-            "1",
-            "-z",
-            "40",
-            "--mate",
-            "8",
-            "--spokes",
-            "4",
-            "--hub",
-            "12",
-            "--rim",
-            "5",
-            "--kerf",
-            "0.2",
-        ],
+        shlex.split("--profile lantern -m 1 -z 40 --mate 8 --spokes 4 --hub 12 --rim 5 --kerf 0.2"),
         4 + 2,
         id="lantern-spokes-kerf",
     ),
     pytest.param(
-        [
-            "--profile",
-            "lantern",
-            "-m",
-            "2",
-            "-z",
-            "12",
-            "--mate",
-            "40",
-            "--holes",
-            "3",
-            "--hole-diameter",
-            "2",
-            "--hole-circle",
-            "8",
-        ],
+        shlex.split("--profile lantern -m 2 -z 12 --mate 40 --holes 3 --hole-diameter 2 --hole-circle 8"),
         12 + 3 + 2,
         id="lantern-disc-holes",
     ),
