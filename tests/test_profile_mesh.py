@@ -174,8 +174,9 @@ def test_the_sweep_looks_at_every_point_that_can_reach_the_mate(
 
     def every_point(self, spec, near, reach, turn):  # type: ignore[no-untyped-def]
         whole(self, spec, near, math.inf, turn)
-        self.pin_radius = math.inf  # no pin point skipped either
 
     monkeypatch.setattr(profile_mesh._Body, "__init__", every_point)
+    # No point skipped by its depth bound either, in an outline or in pins.
     monkeypatch.setattr(OutlineIndex, "depth_bound", lambda self, r, internal: math.inf)
+    monkeypatch.setattr(profile_mesh._Pins, "depth_bound", lambda self, r, internal: math.inf)
     assert profile_mesh.rotation_overlap(pair) == quick

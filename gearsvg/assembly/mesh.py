@@ -25,7 +25,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, replace
-from typing import Any
+from typing import Any, Protocol
 
 from gearsvg.geometry import Contour, Line, Vec
 from gearsvg.limits import DEFAULT_BACKLASH_PER_MODULE, LIMITS
@@ -38,12 +38,14 @@ from gearsvg.profiles.tooth import root_form, tooth_period
 __all__ = [
     "BACKLASH_METHODS",
     "DEFAULT_BACKLASH_PER_MODULE",
+    "Material",
     "MeshReport",
     "OutlineIndex",
     "PairSpec",
     "inv_inverse",
     "make_pair",
     "mesh_report",
+    "outline_points",
 ]
 
 BACKLASH_METHODS = ("center", "teeth")
@@ -330,18 +332,27 @@ def _chord_distance(a: tuple[float, float], b: tuple[float, float]) -> float:
     return math.hypot(a[0] + s * dx, a[1] + s * dy)
 
 
+class Material(Protocol):
+    """What :func:`deepest` looks a point up in: an :class:`OutlineIndex`, or a gear's pins
+    (gearsvg.assembly.profile_mesh)."""
+
+    def depth(self, p: Vec) -> float: ...
+
+    def depth_bound(self, r: float, internal: bool) -> float: ...
+
+
 def deepest(
     points: list[Vec],
     place: tuple[float, float, Vec, Vec, float, float],
-    index: OutlineIndex,
+    index: Material,
     internal: bool,
     worst: float,
 ) -> float:
     """max(worst, the deepest of ``points`` in the material of ``index``), each point p placed
     as turn₂(turn₁(p) + a − b): place = (cos₁, sin₁, a, b, cos₂, sin₂).
 
-    A point whose :meth:`OutlineIndex.depth_bound` is no deeper than ``worst`` cannot raise it
-    and is not looked up: the result is the same as looking up every point.
+    A point whose ``depth_bound`` is no deeper than ``worst`` cannot raise it and is not looked
+    up: the result is the same as looking up every point.
     """
     c1, s1, a, b, c2, s2 = place
     for p in points:
@@ -355,7 +366,7 @@ def deepest(
     return worst
 
 
-def _depth(index: OutlineIndex, internal: bool, p: Vec) -> float:
+def _depth(index: Material, internal: bool, p: Vec) -> float:
     """How far p lies inside the gear's material (negative: outside).
 
     An external gear's material is inside its toothed outline; a ring's, outside it.
@@ -368,7 +379,8 @@ def _turn(p: Vec, c: float, s: float) -> Vec:
     return Vec(p.x * c - p.y * s, p.x * s + p.y * c)
 
 
-def _outline_points(contour: Contour, per_segment: int = 12) -> list[Vec]:
+def outline_points(contour: Contour, per_segment: int = 12) -> list[Vec]:
+    """Points along the contour: each line's start, ``per_segment`` per curve."""
     out: list[Vec] = []
     for seg in contour.segments:
         n = 1 if isinstance(seg, Line) else per_segment
@@ -400,7 +412,7 @@ class _Mesh:
         lo2, hi2 = sorted((p2.tip_radius_mm, p2.root_radius_mm))
         mate_turn = turn * pair.ratio
         self.pin_points = []
-        for q in _outline_points(pin_contour):
+        for q in outline_points(pin_contour):
             r = math.hypot(q.x, q.y)
             d = (q + pin_c - mate_c).norm()  # at turn 0, relative to the mate's centre
             slack = r * turn + shift
@@ -408,7 +420,7 @@ class _Mesh:
                 self.pin_points.append(q)
         self.mate_points = []
         reach = p1.tip_radius_mm
-        for q in _outline_points(mate_contour):
+        for q in outline_points(mate_contour):
             r = math.hypot(q.x, q.y)
             d = (
                 _turn(q, math.cos(_mate_turn(pair, 0.0)), math.sin(_mate_turn(pair, 0.0))) + mate_c - pin_c

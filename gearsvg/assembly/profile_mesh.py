@@ -12,8 +12,16 @@ from __future__ import annotations
 
 import math
 
-from gearsvg.assembly.mesh import OVERLAP_TOLERANCE_PER_MODULE, MeshReport, OutlineIndex, PairSpec, deepest
-from gearsvg.geometry import Arc, Contour, Line, Vec
+from gearsvg.assembly.mesh import (
+    OVERLAP_TOLERANCE_PER_MODULE,
+    Material,
+    MeshReport,
+    OutlineIndex,
+    PairSpec,
+    deepest,
+    outline_points,
+)
+from gearsvg.geometry import Arc, Contour, Vec
 from gearsvg.numfmt import fmt_mm
 from gearsvg.parts.gear import toothed_contour
 from gearsvg.parts.spec import GearSpec
@@ -23,12 +31,27 @@ from gearsvg.profiles.registry import profile_holes, warnings_of
 __all__ = ["contact_ratio_of", "profile_mesh_dimensions", "profile_mesh_report", "rotation_overlap"]
 
 
-def _points(contour: Contour, per_segment: int = 16) -> list[Vec]:
-    out: list[Vec] = []
-    for seg in contour.segments:
-        n = 1 if isinstance(seg, Line) else per_segment
-        out.extend(seg.point(i / n) for i in range(n))
-    return out
+class _Pins:
+    """A gear's pins (the circles of its tooth system's holes, a lantern's), as material that
+    gearsvg.assembly.mesh.deepest looks points up in."""
+
+    def __init__(self, holes: tuple[Contour, ...]) -> None:
+        self.pins: list[tuple[Vec, float]] = []
+        for h in holes:
+            arc = h.segments[0]
+            assert isinstance(arc, Arc)
+            self.pins.append((arc.center, arc.radius))
+        # The pins' centres all lie on one circle (a lantern's pitch circle), and their radii
+        # are one radius: a point's depth in any pin is at most rp − | |p| − rc |.
+        self.circle = self.pins[0][0].norm()
+        self.radius = max(r for _, r in self.pins)
+
+    def depth(self, p: Vec) -> float:
+        """How far p lies inside the nearest pin (negative: outside them all)."""
+        return max(r - (p - c).norm() for c, r in self.pins)
+
+    def depth_bound(self, r: float, internal: bool) -> float:
+        return self.radius - abs(r - self.circle)
 
 
 class _Body:
@@ -39,40 +62,17 @@ class _Body:
 
     def __init__(self, spec: GearSpec, near: Vec, reach: float, turn: float) -> None:
         holes = profile_holes(spec.profile_spec)
-        self.pins: list[tuple[Vec, float]] = []
-        self.index: OutlineIndex | None = None
-        if holes:
-            for h in holes:
-                arc = h.segments[0]
-                assert isinstance(arc, Arc)
-                self.pins.append((arc.center, arc.radius))
-            contours: tuple[Contour, ...] = holes
-        else:
-            contours = (toothed_contour(spec),)
-            self.index = OutlineIndex(contours[0])
+        contours = holes or (toothed_contour(spec),)
+        self.material: Material = _Pins(holes) if holes else OutlineIndex(contours[0])
         self.points = [
-            p for c in contours for p in _points(c) if (p - near).norm() <= reach + p.norm() * turn
+            p for c in contours for p in outline_points(c, 16) if (p - near).norm() <= reach + p.norm() * turn
         ]
-        # The pins' centres all lie on one circle (a lantern's pitch circle), and their radii
-        # are one radius: a point's depth in any pin is at most rp − | |p| − rc |.
-        self.pin_circle = self.pins[0][0].norm() if self.pins else 0.0
-        self.pin_radius = max((r for _, r in self.pins), default=0.0)
 
     def deepest(
         self, points: list[Vec], place: tuple[float, float, Vec, Vec, float, float], worst: float
     ) -> float:
         """max(worst, the deepest of ``points`` placed as gearsvg.assembly.mesh.deepest does)."""
-        if self.index is not None:
-            return deepest(points, place, self.index, False, worst)
-        c1, s1, a, b, c2, s2 = place
-        for p in points:
-            x = (p.x * c1 - p.y * s1 + a.x) - b.x
-            y = (p.x * s1 + p.y * c1 + a.y) - b.y
-            w = Vec(x * c2 - y * s2, x * s2 + y * c2)
-            if self.pin_radius - abs(math.hypot(w.x, w.y) - self.pin_circle) <= worst:
-                continue
-            worst = max(worst, *(r - (w - c).norm() for c, r in self.pins))
-        return worst
+        return deepest(points, place, self.material, False, worst)
 
 
 class _Pair:

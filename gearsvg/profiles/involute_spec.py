@@ -38,6 +38,37 @@ MAX_SEGMENTS = 2_000_000
 #: and the fits' error is measured to about 1e-15 of the radius.
 MIN_RELATIVE_TOLERANCE = 1e-12
 
+#: Pieces of a cover against the chords that would draw the same curve within the same
+#: tolerance: biarcs about their count to the power 2/3, cubics to the power 1/3 (their
+#: errors grow as L³ and L⁶ against the chords' L²).
+PIECES_PER_CHORDS = {"line": 1.0, "arc": 2.0 / 3.0, "cubic": 1.0 / 3.0}
+
+
+def check_float_tolerance(tolerance_mm: float, radius_mm: float, circle: str) -> None:
+    """Refuse a tolerance under MIN_RELATIVE_TOLERANCE of the radius of ``circle`` ("base",
+    "tip"): floats cannot draw it."""
+    if tolerance_mm < MIN_RELATIVE_TOLERANCE * radius_mm:
+        raise ValueError(
+            f"tolerance {fmt_mm(tolerance_mm)} mm is finer than floats can draw a {circle} circle of "
+            f"{fmt_mm(2 * radius_mm)} mm diameter: at least {fmt_mm(MIN_RELATIVE_TOLERANCE * radius_mm)} mm"
+        )
+
+
+def check_segment_budget(
+    tolerance_mm: float, chords: float, curves: str, teeth: int, fitted: float, others: float
+) -> None:
+    """Refuse an outline of more than MAX_SEGMENTS segments: per tooth, ``fitted`` curves each
+    drawn with chords^PIECES_PER_CHORDS[curves] pieces (``chords`` the chords one would need),
+    and ``others`` exact segments."""
+    total = teeth * (fitted * chords ** PIECES_PER_CHORDS[curves] + others)
+    if total > MAX_SEGMENTS:
+        raise ValueError(
+            f"tolerance {fmt_mm(tolerance_mm)} mm needs about {fmt_mm(round(total))} segments for {teeth} "
+            f"teeth drawn as {curves}s, more than the {fmt_mm(MAX_SEGMENTS)} allowed; "
+            "raise tolerance"
+        )
+
+
 #: Root forms accepted by ``--root``.
 ROOTS = ("auto", "arc", "generated")
 
@@ -154,23 +185,12 @@ class InvoluteSpec(Diameters):
             return
         t = 1e-3 if self.tolerance_mm is None else self.tolerance_mm
         rb = self.base_radius_mm
-        if t < MIN_RELATIVE_TOLERANCE * rb:
-            raise ValueError(
-                f"tolerance {fmt_mm(t)} mm is finer than floats can draw a base circle of "
-                f"{fmt_mm(2 * rb)} mm diameter: at least {fmt_mm(MIN_RELATIVE_TOLERANCE * rb)} mm"
-            )
+        check_float_tolerance(t, rb, "base")
         r = max(self.tip_radius_mm, self.root_radius_mm)
         theta = math.sqrt(max(r * r - rb * rb, 0.0)) / rb
         chords = math.sqrt(rb / (8.0 * t)) * (2.0 / 3.0) * theta**1.5 + 1.0
-        power = {"line": 1.0, "arc": 2.0 / 3.0, "cubic": 1.0 / 3.0}[self.curves]
         # Each flank and its root fillet, twice per tooth, and the arcs between them.
-        total = self.teeth * (4.0 * chords**power + 4.0)
-        if total > MAX_SEGMENTS:
-            raise ValueError(
-                f"tolerance {fmt_mm(t)} mm needs about {fmt_mm(round(total))} segments for {self.teeth} "
-                f"teeth drawn as {self.curves}s, more than the {fmt_mm(MAX_SEGMENTS)} allowed; "
-                "raise tolerance"
-            )
+        check_segment_budget(t, chords, self.curves, self.teeth, 4.0, 4.0)
 
     def _fit_default_fillet(self) -> None:
         """Shrink the standard fillet to the largest that fits, when it does not fit.

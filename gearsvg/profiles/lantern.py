@@ -81,7 +81,7 @@ from gearsvg.profiles.epicycloid import (
     radius_parameter,
     short_arc,
 )
-from gearsvg.profiles.involute_spec import CURVE_FORMS, MAX_SEGMENTS, MIN_RELATIVE_TOLERANCE
+from gearsvg.profiles.involute_spec import CURVE_FORMS, check_float_tolerance, check_segment_budget
 from gearsvg.profiles.period import CurvePiece, Diameters, Period
 from gearsvg.profiles.tooth import CURVE_TOLERANCE_MM
 
@@ -197,22 +197,12 @@ class LanternSpec(Diameters):
 
     def _check_segments(self) -> None:
         t = self.curve_tolerance_mm
-        if t < MIN_RELATIVE_TOLERANCE * self.tip_radius_mm:
-            raise ValueError(
-                f"tolerance {fmt_mm(t)} mm is finer than floats can draw a tip circle of "
-                f"{fmt_mm(2 * self.tip_radius_mm)} mm diameter: at least "
-                f"{fmt_mm(MIN_RELATIVE_TOLERANCE * self.tip_radius_mm)} mm"
-            )
-        curve = self.flank_curve(0.0)
-        chords = estimate_chords(curve, self.flank_start_parameter, self.flank_end_parameter, t)
-        power = {"line": 1.0, "arc": 2.0 / 3.0, "cubic": 1.0 / 3.0}[self.curves]
-        total = self.teeth * (2.0 * chords**power + 8.0)
-        if total > MAX_SEGMENTS:
-            raise ValueError(
-                f"tolerance {fmt_mm(t)} mm needs about {fmt_mm(round(total))} segments for {self.teeth} "
-                f"teeth drawn as {self.curves}s, more than the {fmt_mm(MAX_SEGMENTS)} allowed; "
-                "raise tolerance"
-            )
+        check_float_tolerance(t, self.tip_radius_mm, "tip")
+        chords = estimate_chords(
+            self.flank_curve(0.0), self.flank_start_parameter, self.flank_end_parameter, t
+        )
+        # Two fitted flanks per tooth; the root's arcs, corners and tip land.
+        check_segment_budget(t, chords, self.curves, self.teeth, 2.0, 8.0)
 
     # ------------------------------------------------------------------ sizes
     @property
