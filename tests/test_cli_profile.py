@@ -216,17 +216,7 @@ def test_ogive_is_the_standards_arc(d: float) -> None:
     (offset by d), on every tooth; the tip stays at f·m."""
     m, z = 0.8, 60
     data = write(
-        "gear",
-        "--profile",
-        "cycloidal",
-        "-m",
-        "0.8",
-        "-z",
-        "60",
-        "--mate",
-        "8",
-        "--addendum-form",
-        "ogive",
+        *shlex.split("gear --profile cycloidal -m 0.8 -z 60 --mate 8 --addendum-form ogive"),
         "--kerf",
         str(2 * d),
     )
@@ -453,26 +443,10 @@ def test_animation_turns_in_mesh(args: list[str], ratio: float) -> None:
 def test_one_real_process_writes_what_the_library_does(tmp_path: Path) -> None:
     """`python -m gearsvg` with kerf, bore, marks, 1 nm and DXF biarcs writes the same bytes as
     CliRunner, and exits 0."""
-    args = [
-        "gear",
-        "--profile",
-        "cycloidal",
-        "-m",
-        "0.8",
-        "-z",
-        "60",
-        "--mate",
-        "8",
-        "--kerf",
-        "0.1",
-        "--bore",
-        "4",
-        "--marks",
-        "--tolerance",
-        "1e-6",
-        "--format",
-        "dxf",
-    ]
+    args = shlex.split(
+        "gear --profile cycloidal -m 0.8 -z 60 --mate 8 --kerf 0.1 --bore 4 --marks --tolerance 1e-6"
+        " --format dxf"
+    )
     done = subprocess.run(
         [__import__("sys").executable, "-m", "gearsvg", *args, "-o", "w.dxf"],
         cwd=tmp_path,

@@ -17,46 +17,26 @@ from gearsvg.profiles.lantern import (
     meshing_pin_centres,
     pin_centres,
 )
+from tests.test_cycloid import distance_to_epicycloid, epicycloid_xy
 
 
 def path_xy(spec: LanternSpec, t: float) -> tuple[float, float]:
     """The pin centre's epicycloid: a circle of the lantern's pitch radius ρ rolling outside the
-    wheel's R, x = (R+ρ)cos t − ρ cos((R+ρ)t/ρ), y likewise, turned to the cusp at −π/z, and
-    on by jt/(2R), the lower flank's share of the backlash (0.04·m unless given)."""
-    big, rho = spec.pitch_radius_mm, spec.lantern_pitch_radius_mm
-    k = big + rho
-    x = k * math.cos(t) - rho * math.cos(k * t / rho)
-    y = k * math.sin(t) - rho * math.sin(k * t / rho)
+    wheel's R (tests/test_cycloid.py's epicycloid_xy), turned to the cusp at −π/z, and on by
+    jt/(2R), the lower flank's share of the backlash (0.04·m unless given)."""
+    return epicycloid_xy(spec.pitch_radius_mm, spec.lantern_pitch_radius_mm, path_origin(spec), t)
+
+
+def path_origin(spec: LanternSpec) -> float:
     jt = 0.04 * spec.module_mm if spec.backlash_mm is None else spec.backlash_mm
-    a = -math.pi / spec.teeth + jt / (2.0 * big)
-    return x * math.cos(a) - y * math.sin(a), x * math.sin(a) + y * math.cos(a)
+    return -math.pi / spec.teeth + jt / (2.0 * spec.pitch_radius_mm)
 
 
 def distance_to_path(spec: LanternSpec, p: Vec, samples: list[tuple[float, float, float]]) -> float:
-    """Distance from p to the pin path: nearest of a dense sampling, refined by golden section."""
-    j = min(range(len(samples)), key=lambda i: (samples[i][1] - p.x) ** 2 + (samples[i][2] - p.y) ** 2)
-    a = samples[max(j - 1, 0)][0]
-    b = samples[min(j + 1, len(samples) - 1)][0]
-
-    def dist2(t: float) -> float:
-        x, y = path_xy(spec, t)
-        return (x - p.x) ** 2 + (y - p.y) ** 2
-
-    g = (math.sqrt(5.0) - 1.0) / 2.0
-    c, d = b - g * (b - a), a + g * (b - a)
-    fc, fd = dist2(c), dist2(d)
-    for _ in range(200):
-        if b - a < 1e-15 * (1.0 + abs(b)):
-            break
-        if fc < fd:
-            b, d, fd = d, c, fc
-            c = b - g * (b - a)
-            fc = dist2(c)
-        else:
-            a, c, fc = c, d, fd
-            d = a + g * (b - a)
-            fd = dist2(d)
-    return math.sqrt(dist2((a + b) / 2))
+    """Distance from p to the pin path: tests/test_cycloid.py's nearest sample refined by
+    golden section, on the path's epicycloid."""
+    big, rho = spec.pitch_radius_mm, spec.lantern_pitch_radius_mm
+    return distance_to_epicycloid(p, big, rho, path_origin(spec), samples[0][0], samples[-1][0], samples)[0]
 
 
 def flank_deviation(spec: LanternSpec, d: float, per_segment: int = 24) -> float:
