@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import pytest
 from click.testing import CliRunner
 
@@ -9,6 +11,7 @@ from gearsvg.assembly.mesh import make_pair, mesh_report
 from gearsvg.assembly.rack_pair import make_rack_pair, rack_pair_parts, rack_report
 from gearsvg.cli import cli
 from gearsvg.parts.spec import GearSpec
+from tests.conftest import run
 from tests.meshcheck import rack_play, rotate
 
 SMALL = [pytest.param(z, id=f"z{z}") for z in (6, 7, 8, 9, 10, 11, 12)]
@@ -55,3 +58,29 @@ def test_pair_rack_cli() -> None:
     assert r.exit_code == 0, r.stderr
     assert r.stdout_bytes.count(b"LWPOLYLINE") == 2
     _ = rack_pair_parts
+
+
+def test_a_rack_pair_laid_out_touching_is_refused_by_the_layout_rule(tmp_path: Path) -> None:
+    """No backlash: the pinion and rack touch as laid out, and the one layout rule
+    (gearsvg.assembly.pair.touching_refusal) refuses them, in its own words for a rack."""
+    r = run(
+        "pair",
+        "-m",
+        "2",
+        "-z",
+        "12",
+        "--mate",
+        "10",
+        "--rack",
+        "--backlash",
+        "0",
+        "-o",
+        "r.svg",
+        cwd=tmp_path,
+    )
+    assert r.code == 1
+    assert r.err.strip() == (
+        "Error: the drawn pinion and rack lie 0 mm apart as laid out, under the 0.01 mm (0.005·m) a cut "
+        "needs between them: give --sheet to lay them out apart, or more backlash"
+    )
+    assert list(tmp_path.iterdir()) == []

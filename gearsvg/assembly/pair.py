@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import replace
-from typing import Any
+from typing import Any, Protocol
 
 from gearsvg.assembly.mesh import MeshReport, PairSpec, make_pair, mesh_report, shifts_for_distance
 from gearsvg.assembly.placed import Placed, mark_arm, motion_of, placed_part
@@ -194,14 +194,27 @@ def laid_apart(pair: PairSpec, kerf_mm: float) -> bool:
 TOUCH_GAP_PER_MODULE = 0.005
 
 
-def touching_refusal(rep: MeshReport, module_mm: float, names: tuple[str, str] | None = None) -> str | None:
-    """Why an assembly view of a pair is refused: its two cut outlines touch as laid out (no
-    backlash), so a file of them could not be cut; or None.  The one layout rule for gears in
-    mesh: parts laid out apart (on a sheet, or with kerf) are never checked here."""
+class Clearance(Protocol):
+    """What the layout rule reads of a mesh report (MeshReport, or a rack pair's RackReport)."""
+
+    @property
+    def collision_mm(self) -> float: ...
+
+    @property
+    def least_gap_mm(self) -> float: ...
+
+
+def touching_refusal(
+    rep: Clearance, module_mm: float, names: tuple[str, str] | None = None, parts: str = "gears"
+) -> str | None:
+    """Why an assembly view of a pair (``parts``: "gears", or "pinion and rack") is refused: its
+    two cut outlines touch as laid out (no backlash), so a file of them could not be cut; or
+    None.  The one layout rule for gears in mesh: parts laid out apart (on a sheet, or with
+    kerf) are never checked here."""
     if rep.collision_mm > 0.0 or rep.least_gap_mm >= TOUCH_GAP_PER_MODULE * module_mm:
         return None
     return (
-        f"{mesh_prefix(names)}the drawn gears lie {fmt_mm(max(rep.least_gap_mm, 0.0))} mm apart as laid "
+        f"{mesh_prefix(names)}the drawn {parts} lie {fmt_mm(max(rep.least_gap_mm, 0.0))} mm apart as laid "
         f"out, under the {fmt_mm(TOUCH_GAP_PER_MODULE * module_mm)} mm (0.005·m) a cut needs between them: "
         "give sheet to lay them out apart, or more backlash"
     )

@@ -17,7 +17,6 @@ from gearsvg.assembly.mesh import (
     MIN_CONTACT_RATIO,
     OVERLAP_TOLERANCE_PER_MODULE,
 )
-from gearsvg.assembly.pair import TOUCH_GAP_PER_MODULE
 from gearsvg.assembly.placed import Placed, placed_part
 from gearsvg.errors import GeometryError
 from gearsvg.geometry import Part, Vec
@@ -167,17 +166,6 @@ def rack_report(pair: RackPairSpec) -> RackReport:
         cause,
         # The normal gap on each side of a tooth, jt·cos φ/2 (the sampled gap is vertical).
         min(-sweep, pair.backlash_mm * math.cos(a) / 2.0),
-    )
-
-
-def rack_touching_refusal(rep: RackReport, module_mm: float) -> str | None:
-    """The layout rule of gearsvg.assembly.pair.touching_refusal for a pinion and its rack."""
-    if rep.collision_mm > 0.0 or rep.least_gap_mm >= TOUCH_GAP_PER_MODULE * module_mm:
-        return None
-    return (
-        f"the drawn pinion and rack lie {fmt_mm(max(rep.least_gap_mm, 0.0))} mm apart as laid out, "
-        f"under the {fmt_mm(TOUCH_GAP_PER_MODULE * module_mm)} mm (0.005·m) a cut needs between "
-        "them: give sheet to lay them out apart, or more backlash"
     )
 
 

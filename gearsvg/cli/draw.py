@@ -209,13 +209,14 @@ def build_rack_pair(
     pr = library(lambda: make_rack_pair(pinion, teeth, backlash, by, height), usage=True)
 
     def parts() -> list[Part]:
-        from gearsvg.assembly.rack_pair import rack_collision_refusal, rack_touching_refusal
+        from gearsvg.assembly.pair import touching_refusal
+        from gearsvg.assembly.rack_pair import rack_collision_refusal
 
         rep = library(lambda: rack_report(pr))
         refusal = rack_collision_refusal(rep)
         if refusal is not None and not allow_collision:
             raise click.ClickException(refusal.replace("give allow-collision", "give --allow-collision"))
-        touching = rack_touching_refusal(rep, pinion.module_mm) if in_mesh else None
+        touching = touching_refusal(rep, pinion.module_mm, parts="pinion and rack") if in_mesh else None
         if touching is not None:
             raise click.ClickException(touching.replace("give sheet", "give --sheet"))
         warn(rep.warnings)
