@@ -397,8 +397,12 @@ def test_pair_does_not_overlap_in_mesh(form: str, backlash: float | None) -> Non
 
 def test_ogive_needs_backlash() -> None:
     """The standard's ogive stands up to 0.05·m off the epicycloid: without the standard's
-    backlash it cuts into the pinion (one reason the exact form is the default)."""
+    backlash it cuts into the pinion (one reason the exact form is the default).  Turned
+    through a pitch, 60/8 overlaps up to 0.062·m of backlash and clears from 0.0625·m; 96/12
+    from 0.113·m (the README's figures)."""
     assert mesh_overlap("ogive", 0.05) > 1e-4
+    assert mesh_overlap("ogive", 0.062) > 0.0 == mesh_overlap("ogive", 0.0625)
+    assert mesh_overlap("ogive", 0.112, 96, 12) > 0.0 == mesh_overlap("ogive", 0.1135, 96, 12)
 
 
 # --------------------------------------------------------------------------- warnings and refusals

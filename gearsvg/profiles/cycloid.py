@@ -63,8 +63,8 @@ f·m.  Every number a clockmaker measures stays the standard's (pitch, tip and r
 tooth thickness, centre distance); only the curve between the pitch point and the tip differs,
 by up to about 0.05·m (0.049·m for 60/8, 0.050·m for 96/12), and the epicycloid keeps the
 ratio constant over the whole arc of recess, where the ogive does not.  The ogive stands
-outside the epicycloid: with less than about 0.1·m of backlash (0.08·m for 60/8, 0.12·m for
-96/12; the standard's is 0.32·m to 0.52·m) it cuts into the pinion, where the exact wheel meshes
+outside the epicycloid: with less backlash than 0.062·m for 60/8, or 0.113·m for 96/12 (the
+standard's is 0.32·m to 0.52·m), it cuts into the pinion, where the exact wheel meshes
 even with a pinion of no backlash (tests/test_cycloid.py).  A laser cuts either curve as easily;
 the ogive exists to make form cutters and drawings easy.
 ``addendum_form="ogive"`` draws the standard's arc (an exact arc).  A pinion's default is its
