@@ -149,9 +149,11 @@ LIMITS: dict[str, Limit] = {
 }
 
 
-def check_range(name: str, value: float) -> None:
-    """ValueError naming ``name`` and its allowed range unless ``value`` lies in it."""
-    lim = LIMITS[name]
+def check_range(key: str, value: float, name: str | None = None) -> None:
+    """ValueError naming ``name`` (None: ``key``) and its allowed range ``LIMITS[key]`` unless
+    ``value`` lies in it."""
+    lim = LIMITS[key]
+    name = key if name is None else name
     if not lim.contains(value):
         shown = fmt_mm(value) if math.isfinite(value) else str(value)
         raise ValueError(f"{name} {shown} is outside the allowed range {lim.describe()}")

@@ -73,7 +73,7 @@ def test_report_agrees_with_the_oracle(curves: str, kind: str) -> None:
     rep = accuracy_report(spec)
     exact = ExactGear(3, 17, 25)
     pieces = [p for p in pieces_of(toothed_contour(spec)) if p.kind == kind]
-    lo = spec.base_radius_mm * 1.0000001
+    lo = spec.involute.base_radius_mm * 1.0000001
     worst = max(
         exact.flank_distance(x, y)
         for p in pieces

@@ -47,9 +47,9 @@ def test_the_rule_agrees_with_the_rack_envelope(teeth: int, side: float) -> None
     """Just below x_min the rack's straight flank cuts past the interference point (the
     envelope's own test, Rack.undercuts); just above, it does not."""
     spec = GearSpec(module_mm=1, teeth=teeth)
-    x_min = least_undercut_free_shift(teeth, A20, spec.ha, spec.hf, spec.rack_tip)
+    x_min = least_undercut_free_shift(teeth, A20, spec.involute.ha, spec.involute.hf, spec.involute.rack_tip)
     x = x_min + side * 1e-3
-    rack = rack_for(1.0, teeth, A20, x, 0.0, spec.hf, spec.rack_tip)
+    rack = rack_for(1.0, teeth, A20, x, 0.0, spec.involute.hf, spec.involute.rack_tip)
     assert rack.undercuts is (side < 0)
 
 

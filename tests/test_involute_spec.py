@@ -69,6 +69,6 @@ def test_shifted_thickness_within_0_01_um_at_a_tolerance(z: int, x: float) -> No
 def test_ring_shift() -> None:
     """A ring's shift widens its spaces like an external tooth's: e = m(π/2 + 2x·tan φ)."""
     spec = GearSpec(module_mm=2, teeth=60, internal=True, shift=0.3)
-    assert spec.space_width_mm == pytest.approx(2 * (math.pi / 2 + 0.6 * math.tan(ALPHA20)))
+    assert spec.involute.space_width_mm == pytest.approx(2 * (math.pi / 2 + 0.6 * math.tan(ALPHA20)))
     assert spec.tip_radius_mm == pytest.approx(60 - (0.6 - 0.3) * 2)
     assert spec.root_radius_mm == pytest.approx(60 + (1.25 + 0.3) * 2)

@@ -66,8 +66,8 @@ def test_ring_backlash_brings_the_pinion_closer() -> None:
 def test_backlash_by_teeth_keeps_the_nominal_distance() -> None:
     pr = pair_of(5, 24, 52, jt=0.2, by="teeth")
     assert pr.center_distance_mm == 190.0
-    assert pr.pinion.tooth_thickness_mm == pytest.approx(5 * math.pi / 2 - 0.1)
-    assert pr.mate.tooth_thickness_mm == pytest.approx(5 * math.pi / 2 - 0.1)
+    assert pr.pinion.involute.tooth_thickness_mm == pytest.approx(5 * math.pi / 2 - 0.1)
+    assert pr.mate.involute.tooth_thickness_mm == pytest.approx(5 * math.pi / 2 - 0.1)
 
 
 def test_default_backlash_is_four_hundredths_of_a_module() -> None:
@@ -202,7 +202,7 @@ def test_planetary_refusals() -> None:
 )
 def test_planetary_meshes_at_every_planet(zs: int, zr: int, n: int) -> None:
     ps = make_planetary(1.5, zs, zr, n)
-    jt = ps.sun.backlash_mm
+    jt = ps.sun.involute.backlash_mm
     gears = planetary_placement(ps)
     sun, planets, ring = gears[0], gears[1:-1], gears[-1]
     g_sun, g_planet, g_ring = as_gear(sun.spec), as_gear(ps.planet), as_gear(ring.spec)

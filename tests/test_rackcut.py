@@ -49,7 +49,7 @@ FILLET_CASES = [
 @pytest.mark.parametrize(("m", "z", "a", "x"), FILLET_CASES)
 def test_fillet_points_lie_on_the_rack_envelope(m: float, z: int, a: float, x: float) -> None:
     spec = GearSpec(module_mm=m, teeth=z, pressure_angle_deg=a, shift=x, root="generated")
-    tip = spec.rack_tip
+    tip = spec.involute.rack_tip
     env = rack_envelope(m, z, a, x, 1.25, tip)
     env_line = shapely.STRtree([LineString([env[i], env[i + 1]]) for i in range(len(env) - 1)])
     period = tooth_period(spec.tooth)
@@ -84,7 +84,8 @@ def test_generated_root_radius_flank_and_tangency(m: float, z: int, a: float, x:
     # Undercut when the end of the rack's straight flank, 1.25 − ρ(1 − sin φ) below its
     # reference line, passes the interference point r·sin²φ below the rolling line.
     alpha = math.radians(a)
-    undercut = (1.25 - spec.rack_tip * (1 - math.sin(alpha)) - x) * m > m * z / 2 * math.sin(alpha) ** 2
+    rack_tip = spec.involute.rack_tip
+    undercut = (1.25 - rack_tip * (1 - math.sin(alpha)) - x) * m > m * z / 2 * math.sin(alpha) ** 2
     # Every joint is tangent but the tip corners and, when undercut, the undercut's edge.
     corners = 0
     for p, q in joints(pieces):

@@ -12,19 +12,19 @@ from gearsvg.parts.spec import GearSpec, GeometryError
 
 def test_external_defaults_and_radii() -> None:
     s = GearSpec(module_mm=3, teeth=17, pressure_angle_deg=25)
-    assert (s.ha, s.hf, s.rho_f) == (1.0, 1.25, 0.375)
+    assert (s.involute.ha, s.involute.hf, s.involute.rho_f) == (1.0, 1.25, 0.375)
     assert s.pitch_diameter_mm == 51.0
-    assert s.base_diameter_mm == pytest.approx(51.0 * math.cos(math.radians(25)), rel=1e-15)
+    assert s.involute.base_diameter_mm == pytest.approx(51.0 * math.cos(math.radians(25)), rel=1e-15)
     assert s.tip_diameter_mm == 57.0
     assert s.root_diameter_mm == 43.5
     assert s.circular_pitch_mm == pytest.approx(3 * math.pi)
-    assert s.tooth_thickness_mm == pytest.approx(1.5 * math.pi)
-    assert not s.fillet_reduced
+    assert s.involute.tooth_thickness_mm == pytest.approx(1.5 * math.pi)
+    assert not s.involute.fillet_reduced
 
 
 def test_internal_defaults_and_rim() -> None:
     s = GearSpec(module_mm=5, teeth=42, internal=True)
-    assert (s.ha, s.hf, s.rho_f) == (0.6, 1.25, 0.375)
+    assert (s.involute.ha, s.involute.hf, s.involute.rho_f) == (0.6, 1.25, 0.375)
     assert s.tip_diameter_mm == 204.0
     assert s.root_diameter_mm == 222.5
     assert s.rim_diameter_mm == 222.5 + 30.0
@@ -35,13 +35,13 @@ def test_overrides() -> None:
     s = GearSpec(module_mm=2, teeth=30, addendum_coef=0.8, dedendum_coef=1.4, fillet_coef=0.2)
     assert s.tip_radius_mm == 30 + 1.6
     assert s.root_radius_mm == 30 - 2.8
-    assert s.fillet_radius_mm == pytest.approx(0.4)
+    assert s.involute.fillet_radius_mm == pytest.approx(0.4)
 
 
 def test_default_fillet_shrinks_to_fit_a_narrow_ring_space() -> None:
     s = GearSpec(module_mm=1, teeth=42, pressure_angle_deg=25, internal=True)
-    assert s.fillet_reduced
-    assert 0.2 < s.rho_f < 0.375
+    assert s.involute.fillet_reduced
+    assert 0.2 < s.involute.rho_f < 0.375
     gear_drawing(s)  # builds
 
 

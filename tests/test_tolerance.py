@@ -80,7 +80,7 @@ def spec_for(m: float, z: int, a: float, internal: bool, t: float | None, fit: s
 
 
 def exact_for(spec: GearSpec) -> ExactGear:
-    return ExactGear(spec.module_mm, spec.teeth, spec.pressure_angle_deg, spec.internal)
+    return ExactGear(spec.module_mm, spec.teeth, spec.involute.pressure_angle_deg, spec.internal)
 
 
 def flank_band(spec: GearSpec, d: float, margin: float = 1e-9) -> tuple[float, float]:
@@ -240,7 +240,7 @@ def test_generated_root_within_tolerance(
     ]
     kinds = {pc.kind for pc in fillet}
     assert kinds == {curves}
-    env = rack_envelope(m, z, a, 0.0, 1.25, spec.rack_tip, n=20000, offset=d)
+    env = rack_envelope(m, z, a, 0.0, 1.25, spec.involute.rack_tip, n=20000, offset=d)
     tree = shapely.STRtree([LineString([env[i], env[i + 1]]) for i in range(len(env) - 1)])
     pts = sample_pieces(fillet, SAMPLES)
     _, dist = tree.query_nearest(shapely.points(pts), return_distance=True)

@@ -51,7 +51,7 @@ def sampled_teeth(z: int) -> set[int]:
 def drawn(m: float, z: int, a: float, internal: bool, fit: str = "minimax") -> tuple[ExactGear, list[Piece]]:
     """The article's form (arc root); tests/test_generate.py checks the rack-cut root."""
     spec = GearSpec(module_mm=m, teeth=z, pressure_angle_deg=a, internal=internal, fit=fit, root="arc")
-    exact = ExactGear(m, z, a, internal, rho=spec.rho_f)
+    exact = ExactGear(m, z, a, internal, rho=spec.involute.rho_f)
     return exact, pieces_of(toothed_contour(spec))
 
 

@@ -63,7 +63,7 @@ def test_paths_inner_first_fill_none_no_transforms(bored: tuple[GearSpec, bytes]
 def test_parsed_svg_matches_the_exact_gear(z: int, internal: bool) -> None:
     """Sample the SVG as svgelements reads it: y flipped back, it lies on the exact gear."""
     spec = GearSpec(module_mm=3, teeth=z, pressure_angle_deg=20, internal=internal)
-    exact = ExactGear(3, z, 20, internal, rho=spec.rho_f)
+    exact = ExactGear(3, z, 20, internal, rho=spec.involute.rho_f)
     drawing = gear_drawing(spec)
     data = to_svg(drawing)
     doc = svgelements.SVG.parse(io.BytesIO(data), reify=True, ppi=96)

@@ -24,7 +24,7 @@ circle) and p_b = π·m·cos α the base pitch:
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
 from typing import Any, Protocol
 
 from gearsvg.geometry import Contour, Line, Vec
@@ -146,15 +146,17 @@ def make_pair(
     if internal and mate_teeth <= z1:
         raise ValueError(f"a ring must have more teeth than its pinion: mate {mate_teeth} <= teeth {z1}")
     thin = jt if backlash_by == "teeth" else 0.0
-    pin = replace(pinion, backlash_mm=thin)
+    pin = pinion.with_tooth(backlash_mm=thin)
     # A ring's root is always an arc: a generated root is the pinion's alone.
-    opts.setdefault("root", "auto" if internal and pinion.root == "generated" else pinion.root)
-    opts.setdefault("rack_tip_coef", pinion.rack_tip_coef)  # None: each gear's own default
+    opts.setdefault(
+        "root", "auto" if internal and pinion.involute.root == "generated" else pinion.involute.root
+    )
+    opts.setdefault("rack_tip_coef", pinion.involute.rack_tip_coef)  # None: each gear's own default
     mate = GearSpec(
         module_mm=m,
         teeth=mate_teeth,
-        pressure_angle_deg=pinion.pressure_angle_deg,
-        fit=pinion.fit,
+        pressure_angle_deg=pinion.involute.pressure_angle_deg,
+        fit=pinion.involute.fit,
         backlash_mm=thin,
         tolerance_mm=pinion.tolerance_mm,
         curves=pinion.curves,
@@ -162,15 +164,17 @@ def make_pair(
     )
     for name, gear in zip(names or ("pinion", "ring" if internal else "mate"), (pin, mate), strict=True):
         try:
-            tooth_period(gear.tooth)
+            tooth_period(gear.involute)
         except GeometryError as e:
             raise e.about(name) from None
-    alpha = pinion.pressure_angle
+    alpha = pinion.involute.pressure_angle
     a0 = nominal_distance(m, z1, mate_teeth, internal)
     if internal:
-        target = inv(alpha) + ((mate.space_width_mm - pin.tooth_thickness_mm) - jt) / (2.0 * a0)
+        target = inv(alpha) + ((mate.involute.space_width_mm - pin.involute.tooth_thickness_mm) - jt) / (
+            2.0 * a0
+        )
     else:
-        gap = pin.circular_pitch_mm - pin.tooth_thickness_mm - mate.tooth_thickness_mm
+        gap = pin.circular_pitch_mm - pin.involute.tooth_thickness_mm - mate.involute.tooth_thickness_mm
         target = inv(alpha) + (jt - gap) / (2.0 * a0)
     if target <= 0.0:
         raise GeometryError(
@@ -204,7 +208,7 @@ def shifts_for_distance(
     """
     from gearsvg.profiles.rackcut import undercut_free_shift
 
-    m, z1, alpha = pinion.module_mm, pinion.teeth, pinion.pressure_angle
+    m, z1, alpha = pinion.module_mm, pinion.teeth, pinion.involute.pressure_angle
     a0 = nominal_distance(m, z1, mate_teeth, internal)
     c = a0 * math.cos(alpha) / distance_mm
     if not 0.0 < c <= 1.0:
@@ -216,8 +220,10 @@ def shifts_for_distance(
     t = backlash_mm if backlash_by == "teeth" else 0.0
     k = 2.0 * m * math.tan(alpha)
     swing = 2.0 * a0 * (inv(alpha_w) - inv(alpha))
-    x1 = undercut_free_shift(z1, alpha, pinion.ha, pinion.hf, pinion.rack_tip)
-    x2_min = undercut_free_shift(mate_teeth, alpha, pinion.ha, pinion.hf, pinion.rack_tip)
+    x1 = undercut_free_shift(z1, alpha, pinion.involute.ha, pinion.involute.hf, pinion.involute.rack_tip)
+    x2_min = undercut_free_shift(
+        mate_teeth, alpha, pinion.involute.ha, pinion.involute.hf, pinion.involute.rack_tip
+    )
     lo, hi = LIMITS["shift"].low, LIMITS["shift"].high
     if internal:
         # x2 − x1 = (jt + swing − t)/k, x1 fixed: the ring's x2 = x1 + D runs from lo to hi.
@@ -491,7 +497,7 @@ class MeshReport:
 
 def _form_roll(spec: GearSpec) -> float:
     """Roll length Rb·θ where the drawn involute starts (external) or ends (ring)."""
-    fl = tooth_period(spec.tooth).flank
+    fl = tooth_period(spec.involute).flank
     return fl.base_radius * (fl.theta_hi if spec.internal else fl.theta_lo)
 
 
@@ -504,13 +510,13 @@ def mesh_report(
     """
     p1, p2 = pair.pinion, pair.mate
     a, aw = pair.center_distance_mm, pair.working_pressure_angle
-    rb1, rb2 = p1.base_radius_mm, p2.base_radius_mm
+    rb1, rb2 = p1.involute.base_radius_mm, p2.involute.base_radius_mm
     ra1 = p1.tip_radius_mm
     ra2 = max(p2.tip_radius_mm, rb2) if pair.internal else p2.tip_radius_mm
     g1 = math.sqrt(ra1 * ra1 - rb1 * rb1)
     g2 = math.sqrt(ra2 * ra2 - rb2 * rb2)
     line = a * math.sin(aw)  # distance between the two base-circle tangency points
-    pb = math.pi * p1.module_mm * math.cos(p1.pressure_angle)
+    pb = math.pi * p1.module_mm * math.cos(p1.involute.pressure_angle)
     names = names or ("pinion", "ring" if pair.internal else "mate")
     pin, other = names
     # Along the line of action, as roll lengths u on the pinion (from its tangency point T1):
@@ -549,7 +555,7 @@ def mesh_report(
     # if the outlines really meet; otherwise the contact there is merely off the involute.
     # A root the rack generated is its own clearance cut: no tip of the system reaches past it.
     reaches: list[str] = []
-    generated = [root_form(g.tooth) == "generated" for g in (p1, p2)]
+    generated = [root_form(g.involute) == "generated" for g in (p1, p2)]
     causes_from = len(warn)
     if pair.internal and mate_tip < 0.0:
         warn.append(

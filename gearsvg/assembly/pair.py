@@ -11,7 +11,6 @@ Placement and phase:
 from __future__ import annotations
 
 import math
-from dataclasses import replace
 from typing import Any, Protocol
 
 from gearsvg.assembly.mesh import MeshReport, PairSpec, make_pair, mesh_report, shifts_for_distance
@@ -121,15 +120,15 @@ def build_pair(
         x1, mate_shift = shifts_for_distance(
             pinion, mate_teeth, center_distance_mm, jt, backlash_by, internal
         )
-        pinion = replace(pinion, shift=x1)
+        pinion = pinion.with_tooth(shift=x1)
     if mate_shift == "auto":
         mate_shift = auto_shift(
             mate_teeth,
-            pinion.pressure_angle_deg,
+            pinion.involute.pressure_angle_deg,
             internal,
-            pinion.addendum_coef,
-            pinion.dedendum_coef,
-            pinion.rack_tip_coef,
+            pinion.involute.addendum_coef,
+            pinion.involute.dedendum_coef,
+            pinion.involute.rack_tip_coef,
         )
     mate: dict[str, object] = {"internal": internal, "shift": mate_shift}
     if internal:
@@ -168,7 +167,7 @@ def pair_words(gear: str | None, internal: bool, distance_given: bool) -> dict[s
 def pair_report(pair: PairSpec, names: tuple[str, str] | None = None) -> MeshReport:
     """The mesh report of any pair: the involute's (gearsvg.assembly.mesh.mesh_report), or the
     rotation check of the other tooth systems (gearsvg.assembly.profile_mesh)."""
-    if pair.pinion.profile == "involute":
+    if not pair.pinion.system.needs_mate:
         return mesh_report(pair, names)
     from gearsvg.assembly.profile_mesh import profile_mesh_report
 
@@ -184,7 +183,7 @@ def laid_apart(pair: PairSpec, kerf_mm: float) -> bool:
     """Whether a pair's cutting file lays its parts out apart rather than in mesh: with a kerf
     (each outline grows by K/2 into its mate's), or where a gear meshes through pins in holes
     of its own (a lantern's discs stand beside the wheel, and drawn in mesh would cross it)."""
-    stacked = any(profile_holes(g.profile_spec) for g in (pair.pinion, pair.mate))
+    stacked = any(profile_holes(g.tooth) for g in (pair.pinion, pair.mate))
     return kerf_mm > 0.0 or stacked
 
 
@@ -244,7 +243,7 @@ def collision_refusal(rep: MeshReport, names: tuple[str, str] | None = None) -> 
 
 def mesh_dimensions(pair: PairSpec, rep: MeshReport) -> dict[str, Value]:
     """The mesh data ``gearsvg info --mate`` prints, keyed by name and unit, in order."""
-    first_order = pair.backlash_mm / (2.0 * math.tan(pair.pinion.pressure_angle))
+    first_order = pair.backlash_mm / (2.0 * math.tan(pair.pinion.involute.pressure_angle))
     return {
         "mate_teeth": pair.mate.teeth,
         "mate_kind": "internal (ring)" if pair.internal else "external",
@@ -268,69 +267,32 @@ def build_profile_pair(
     mate_teeth: int,
     *,
     backlash_mm: float | None = None,
-    pin_diameter_mm: float | None = None,
-    addendum_form: str | None = None,
     tolerance_mm: float | None = None,
     curves: str = "cubic",
     bore_mm: float | None = None,
     mate_bore_mm: float | None = None,
+    **options: Any,
 ) -> PairSpec:
-    """A cycloidal or lantern pair at the sum of the pitch radii, m·(z1 + z2)/2: the gear of
-    ``teeth`` drives, at the origin.
+    """A pair of a tooth system designed for its mate (gearsvg.profiles.system.ToothSystem.pair),
+    at the centre distance it gives: the gear of ``teeth`` drives, at the origin.  ``options``
+    are the system's own (cycloidal: ``addendum_form``; lantern: ``pin_diameter_mm``)."""
+    from gearsvg.profiles.registry import get
 
-    Cycloidal: the gear with fewer teeth is the pinion (a pinion that drives is warned of by
-    the mesh report); backlash the standard's, or ``backlash_mm`` shared, jt/2 each; the
-    wheel's addendum ``addendum_form`` ("exact" or "ogive"; None: "exact").  Lantern:
-    ``teeth`` is the wheel's, ``mate_teeth`` the lantern's pins.
-    """
-    from gearsvg.profiles.registry import make_system
-
-    if profile == "lantern":
-        driver = make_system(
-            profile,
-            module_mm,
-            teeth,
-            mate_teeth,
-            "wheel",
-            backlash_mm,
-            pin_diameter_mm,
-            tolerance_mm,
-            curves,
-            addendum_form=addendum_form,
-        )
-        driven = make_system(
-            profile,
-            module_mm,
-            mate_teeth,
-            teeth,
-            "pinion",
-            backlash_mm,
-            pin_diameter_mm,
-            tolerance_mm,
-            curves,
-        )
-        names = ("wheel", "lantern")
-        jt = driver.backlash_value_mm  # type: ignore[attr-defined]
-    else:
-        names = ("wheel", "pinion") if teeth >= mate_teeth else ("pinion", "wheel")
-
-        def gear(z: int, z_mate: int) -> Any:
-            # The gear with fewer teeth is the pinion (two of the same count are both wheels).
-            role = "pinion" if z < z_mate else "wheel"
-            form = addendum_form if role == "wheel" else None
-            return make_system(
-                profile, module_mm, z, z_mate, role, backlash_mm, pin_diameter_mm, tolerance_mm, curves, form
-            )
-
-        driver, driven = gear(teeth, mate_teeth), gear(mate_teeth, teeth)
-        jt = math.pi * module_mm - driver.tooth_thickness_mm - driven.tooth_thickness_mm
-    a = driver.pitch_radius_mm + driven.pitch_radius_mm
+    mesh = get(profile).pair(
+        module_mm=module_mm,
+        teeth=teeth,
+        mate_teeth=mate_teeth,
+        backlash_mm=backlash_mm,
+        tolerance_mm=tolerance_mm,
+        curves=curves,
+        **{k: v for k, v in options.items() if v is not None},
+    )
     return PairSpec(
-        GearSpec.of(driver, bore_mm=bore_mm),
-        GearSpec.of(driven, bore_mm=mate_bore_mm),
-        jt,
+        GearSpec.of(mesh.driver, bore_mm=bore_mm),
+        GearSpec.of(mesh.driven, bore_mm=mate_bore_mm),
+        mesh.backlash_mm,
         "teeth",
-        a,
+        mesh.center_distance_mm,
         0.0,
-        names,
+        mesh.names,
     )

@@ -170,7 +170,7 @@ def planetary_motion(ps: PlanetarySpec, rpm: float, marks: bool = False) -> tupl
 def planetary_meshes(ps: PlanetarySpec) -> tuple[PairSpec, PairSpec]:
     """The set's two meshes, sun–planet and planet–ring, each with the set's backlash made by
     thinning the teeth (both share the carrier radius): what their warnings are checked on."""
-    jt = ps.sun.backlash_mm
+    jt = ps.sun.involute.backlash_mm
     try:
         sun_planet = make_pair(ps.sun, ps.planet.teeth, jt, "teeth", names=("sun", "planet"))
     except GeometryError as e:
@@ -178,8 +178,8 @@ def planetary_meshes(ps: PlanetarySpec) -> tuple[PairSpec, PairSpec]:
     planet = GearSpec(
         module_mm=ps.planet.module_mm,
         teeth=ps.planet.teeth,
-        pressure_angle_deg=ps.planet.pressure_angle_deg,
-        fit=ps.planet.fit,
+        pressure_angle_deg=ps.planet.involute.pressure_angle_deg,
+        fit=ps.planet.involute.fit,
         tolerance_mm=ps.planet.tolerance_mm,
         curves=ps.planet.curves,
     )

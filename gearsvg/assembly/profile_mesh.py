@@ -25,8 +25,8 @@ from gearsvg.geometry import Arc, Contour, Vec
 from gearsvg.numfmt import fmt_mm
 from gearsvg.parts.gear import toothed_contour
 from gearsvg.parts.spec import GearSpec
-from gearsvg.parts.system_dimensions import Value
 from gearsvg.profiles.registry import profile_holes, warnings_of
+from gearsvg.profiles.system import Value
 
 __all__ = ["contact_ratio_of", "profile_mesh_dimensions", "profile_mesh_report", "rotation_overlap"]
 
@@ -61,7 +61,7 @@ class _Body:
     its arc at most, so its distance to ``near`` changes by no more than that."""
 
     def __init__(self, spec: GearSpec, near: Vec, reach: float, turn: float) -> None:
-        holes = profile_holes(spec.profile_spec)
+        holes = profile_holes(spec.tooth)
         contours = holes or (toothed_contour(spec),)
         self.material: Material = _Pins(holes) if holes else OutlineIndex(contours[0])
         self.points = [
@@ -118,15 +118,10 @@ def profile_mesh_report(
     pair: PairSpec, names: tuple[str, str] | None = None, sweep_steps_per_pitch: int = 40
 ) -> MeshReport:
     """Centre distance, backlash and warnings of a cycloidal or lantern pair, checked by rotation."""
-    from gearsvg.profiles.cycloid import CycloidalSpec, cycloid_warnings
-
     names = names or pair.names
     warn: list[str] = []
     for name, g, driving in zip(names, (pair.pinion, pair.mate), (True, False), strict=True):
-        system = g.profile_spec
-        found = (
-            cycloid_warnings(system, driving) if isinstance(system, CycloidalSpec) else warnings_of(system)
-        )
+        found = warnings_of(g.tooth, driving)
         warn += [f"{name}: {w}" for w in found if f"{name}: {w}" not in warn]
     # A pair's ratio and leaves warnings are the same for both gears: say them once.
     seen: set[str] = set()
@@ -159,18 +154,9 @@ def profile_mesh_report(
 
 
 def contact_ratio_of(pair: PairSpec) -> float:
-    """A cycloidal or lantern pair's contact ratio: the arc of action (recess, from the pitch
-    point to the wheel's tip) over the circular pitch.  The wheel's, whichever drives."""
-    from gearsvg.profiles.cycloid import CycloidalSpec, recess_contact_ratio
-    from gearsvg.profiles.lantern import LanternSpec
-
-    for g in (pair.pinion, pair.mate):
-        s = g.profile_spec
-        if isinstance(s, CycloidalSpec) and s.role == "wheel":
-            return recess_contact_ratio(s)
-        if isinstance(s, LanternSpec):
-            return s.contact_ratio
-    raise TypeError("a cycloidal or lantern pair has a wheel")
+    """A pair's contact ratio, as its tooth system gives it (for a cycloidal or lantern pair:
+    the wheel's arc of action, recess only, over the circular pitch, whichever drives)."""
+    return pair.pinion.system.contact_ratio(pair.pinion.tooth, pair.mate.tooth)
 
 
 def profile_mesh_dimensions(pair: PairSpec, rep: MeshReport) -> dict[str, Value]:

@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import bisect
 import math
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
 from typing import NamedTuple
 
 from gearsvg.assembly.mesh import (
@@ -68,18 +68,18 @@ def make_rack_pair(
     m = pinion.module_mm
     jt = DEFAULT_BACKLASH_PER_MODULE * m if backlash_mm is None else backlash_mm
     thin = jt if backlash_by == "teeth" else 0.0
-    pin = replace(pinion, backlash_mm=thin)
+    pin = pinion.with_tooth(backlash_mm=thin)
     try:
-        tooth_period(pin.tooth)
+        tooth_period(pin.involute)
     except GeometryError as e:
         raise e.about("pinion") from None
     try:
-        rack = RackSpec(m, rack_teeth, pinion.pressure_angle_deg, 0.0, thin, height_mm)
+        rack = RackSpec(m, rack_teeth, pinion.involute.pressure_angle_deg, 0.0, thin, height_mm)
         rack_profile(rack)
     except GeometryError as e:
         raise e.about("rack", RACK_WORDS) from None
-    gap = 0.0 if backlash_by == "teeth" else jt / (2.0 * math.tan(pinion.pressure_angle))
-    return RackPairSpec(pin, rack, jt, backlash_by, pin.pitch_radius_mm + pin.shift * m + gap)
+    gap = 0.0 if backlash_by == "teeth" else jt / (2.0 * math.tan(pinion.involute.pressure_angle))
+    return RackPairSpec(pin, rack, jt, backlash_by, pin.pitch_radius_mm + pin.involute.shift * m + gap)
 
 
 def rack_offset_mm(pair: RackPairSpec) -> float:
@@ -124,10 +124,10 @@ def rack_report(pair: RackPairSpec) -> RackReport:
     with contact cut short where the pinion's drawn involute starts (undercut).
     """
     p = pair.pinion
-    a = p.pressure_angle
-    m, r, rb, ra = p.module_mm, p.pitch_radius_mm, p.base_radius_mm, p.tip_radius_mm
+    a = p.involute.pressure_angle
+    m, r, rb, ra = p.module_mm, p.pitch_radius_mm, p.involute.base_radius_mm, p.tip_radius_mm
     h = r - (pair.line_mm - ISO53[0] * m)
-    fl = tooth_period(p.tooth).flank
+    fl = tooth_period(p.involute).flank
     form = fl.base_radius * fl.theta_lo  # where the pinion's drawn involute starts
     rack_tip = r * math.sin(a) - h / math.sin(a)  # the rack's tip, as a roll length on the pinion
     eps = (math.sqrt(ra * ra - rb * rb) - max(rack_tip, form)) / (math.pi * m * math.cos(a))
@@ -145,7 +145,7 @@ def rack_report(pair: RackPairSpec) -> RackReport:
     collides = sweep > OVERLAP_TOLERANCE_PER_MODULE * m
     # Only shown when they collide (with no point within reach of the rack, it is −∞).
     clash = f"the drawn outlines collide by up to {fmt_mm(sweep)} mm as they turn" if collides else ""
-    if rack_tip < form - 1e-9 * m and root_form(p.tooth) != "generated":
+    if rack_tip < form - 1e-9 * m and root_form(p.involute) != "generated":
         what = "below the base circle" if rack_tip < 0.0 else "below the usable involute"
         reach = f"the rack's tip reaches {fmt_mm(form - rack_tip)} mm {what} of the pinion"
         if collides:
@@ -157,7 +157,7 @@ def rack_report(pair: RackPairSpec) -> RackReport:
     cause = next((w for w in warn if "interfer" in w), "") if collides else ""
     return RackReport(
         pair.line_mm,
-        r + p.shift * m,
+        r + p.involute.shift * m,
         eps,
         pair.backlash_mm,
         pair.backlash_by,

@@ -77,7 +77,9 @@ def accuracy(
         raise click.BadParameter(f"{plot_path!r} is not an .svg file", param_hint="'--plot'")
     curves = "cubic" if fmt_opt == "svg" or dxf_curves == "spline" else dxf_curves[:-1]
     decimals = output_precision(precision, tolerance_mm)
-    if gear_kw.get("profile", "involute") != "involute":
+    from gearsvg.cli.profile import mate_systems, system_named, the_involute
+
+    if not the_involute(system_named(gear_kw.get("profile", "involute"))):
         if plot_path is not None:
             raise click.UsageError("--plot draws the involute's deviation; give --profile involute")
         _system_accuracy(
@@ -85,7 +87,7 @@ def accuracy(
         )
         return
     if mate is not None:
-        raise click.UsageError("--mate applies to --profile cycloidal or lantern")
+        raise click.UsageError(f"--mate applies to --profile {mate_systems()}")
     spec = build_spec(**gear_kw, tolerance_mm=tolerance_mm, curves=curves)
     from gearsvg.parts.accuracy import accuracy_report
 
@@ -172,17 +174,22 @@ def _system_accuracy(as_json: bool, mate: int | None, offset_mm: float, kw: dict
     or the pin path's offsets) against its drawn segments (gearsvg.parts.profile_accuracy)."""
     import json
 
-    from gearsvg.cli.profile import build_system_gear, need_mate, take_profile
+    from gearsvg.cli.profile import build_gear, mate_systems, need_mate, standalone_gear, take_profile
     from gearsvg.parts.profile_accuracy import profile_deviation
 
-    profile = take_profile(kw)
+    system = take_profile(kw)
     kw.setdefault("backlash_mm", None)
-    spec = build_system_gear(profile, need_mate(profile, mate), kw)
+    if system.needs_mate:
+        spec = build_gear(system, need_mate(system, mate), kw)
+    else:
+        if mate is not None:
+            raise click.UsageError(f"--mate applies to --profile {mate_systems()}")
+        spec = standalone_gear(system, kw)
     rows = library(lambda: profile_deviation(spec, offset_mm))
-    tol = spec.profile_spec.curve_tolerance_mm  # type: ignore[attr-defined]
+    tol = system.curve_tolerance_mm(spec.tooth)
     if as_json:
         doc = {
-            "profile": profile,
+            "profile": system.name,
             "curves": spec.curves,
             "tolerance_mm": tol,
             "pieces": [
@@ -198,7 +205,7 @@ def _system_accuracy(as_json: bool, mate: int | None, offset_mm: float, kw: dict
         }
         click.echo(json.dumps(doc, indent=2))
         return
-    click.echo(f"profile: {profile}   curves: {spec.curves}   tolerance: {fmt_mm(tol)} mm")
+    click.echo(f"profile: {system.name}   curves: {spec.curves}   tolerance: {fmt_mm(tol)} mm")
     if not rows:
         click.echo("no fitted curves: every segment of this gear is an exact line or arc")
         return
@@ -241,7 +248,6 @@ def accuracy_plot(spec: GearSpec, offset_mm: float, tolerance_mm: float | None) 
     With no tolerance the cubics are the two per flank of the default, and arcs and lines
     are at their default 1 µm; the band is then ±1 µm.
     """
-    from dataclasses import replace
 
     from gearsvg.parts.accuracy import deviation_profile, drawn_flank
     from gearsvg.profiles.tooth import CURVE_TOLERANCE_MM
@@ -249,16 +255,16 @@ def accuracy_plot(spec: GearSpec, offset_mm: float, tolerance_mm: float | None) 
 
     series = []
     for label, fit, curves in PLOT_KINDS:
-        variant = replace(spec, fit=fit, curves=curves)
+        variant = spec.with_tooth(fit=fit, curves=curves)
         n = len(library(functools.partial(drawn_flank, variant, offset_mm)).segments)
         pts = library(functools.partial(deviation_profile, variant, offset_mm))
         worst = max(abs(e) for _, e in pts)
-        chosen = (variant.fit, variant.curves) == (spec.fit, spec.curves)
+        chosen = (variant.involute.fit, variant.curves) == (spec.involute.fit, spec.curves)
         series.append(Series(f"{label}: {n} per flank, max {fmt(worst * 1000, 4)} µm", pts, chosen))
     band = tolerance_mm if tolerance_mm is not None else CURVE_TOLERANCE_MM
     shown = "" if offset_mm == 0.0 else f", kerf {fmt(2 * offset_mm, 4)} mm"
     title = (
-        f"m = {fmt(spec.module_mm, 4)} mm, z = {spec.teeth}, φ = {fmt(spec.pressure_angle_deg, 2)}°"
+        f"m = {fmt(spec.module_mm, 4)} mm, z = {spec.teeth}, φ = {fmt(spec.involute.pressure_angle_deg, 2)}°"
         f"{' (ring)' if spec.internal else ''}{shown}: deviation of the drawn flank"
     )
     return to_plot_svg(series, band, title)

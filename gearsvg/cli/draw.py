@@ -40,6 +40,7 @@ from gearsvg.numfmt import fmt_mm
 if TYPE_CHECKING:
     from gearsvg.assembly.mesh import MeshReport, PairSpec
     from gearsvg.geometry import Part
+    from gearsvg.profiles.system import ToothSystem
 
 
 # --------------------------------------------------------------------------- gear
@@ -66,19 +67,17 @@ Examples:
 @option("plates")
 def gear(kerf_mm: float, marks: bool, mate: int | None, plates: str, **kw: Any) -> Job:
     """Draw one gear as SVG or DXF."""
-    from gearsvg.cli.profile import build_system_gear, need_mate, take_profile
+    from gearsvg.cli.profile import build_gear, mate_systems, need_mate, standalone_gear, take_profile
 
     out = take_output(kw)
     kw["plates"] = plates
-    profile = take_profile(kw)
-    if profile == "involute":
-        if mate is not None:
-            raise click.UsageError(
-                "--mate applies to --profile cycloidal or lantern; draw a pair with `pair`"
-            )
-        spec = build_spec(**take_hub(kw))
+    system = take_profile(kw)
+    if system.needs_mate:
+        spec = build_gear(system, need_mate(system, mate), take_hub(kw))
     else:
-        spec = build_system_gear(profile, need_mate(profile, mate), take_hub(kw))
+        if mate is not None:
+            raise click.UsageError(f"--mate applies to --profile {mate_systems()}; draw a pair with `pair`")
+        spec = standalone_gear(system, take_hub(kw))
     copies = int(plates)
 
     def make() -> bytes:
@@ -136,20 +135,22 @@ def build_pair(kw: dict[str, Any]) -> PairSpec:
     return pair
 
 
-def build_system_pair(profile: str, kw: dict[str, Any]) -> PairSpec:
-    """A cycloidal or lantern pair from the pair options: gearsvg.assembly.pair.build_profile_pair."""
+def build_system_pair(system: ToothSystem, kw: dict[str, Any]) -> PairSpec:
+    """A pair of a system designed for its mate, from the pair options:
+    gearsvg.assembly.pair.build_profile_pair."""
     from gearsvg.assembly.pair import build_profile_pair
+    from gearsvg.cli.profile import own_options
 
     kw.pop("backlash_by")
+    own = own_options(system, kw)
     pair: PairSpec = library(
         lambda: build_profile_pair(
-            profile,
+            system.name,
             kw["module_mm"],
             kw["teeth"],
             kw["mate"],
             backlash_mm=kw["backlash_mm"],
-            pin_diameter_mm=kw.get("pin_diameter_mm"),
-            addendum_form=kw.get("addendum_form"),
+            **own,
             tolerance_mm=kw["tolerance_mm"],
             curves=kw["curves"],
             bore_mm=kw["bore_mm"],
@@ -266,13 +267,13 @@ def pair(
     """
     out = take_output(kw)
     check_animate(out, animate)
-    from gearsvg.cli.profile import take_profile
+    from gearsvg.cli.profile import mate_systems, take_profile, the_involute
 
     plates = int(kw["plates"])
-    profile = take_profile(kw)
+    system = take_profile(kw)
     kw.pop("plates", None)
-    if rack and profile != "involute":
-        raise click.UsageError(f"--rack applies to involute gears, not to --profile {profile}")
+    if rack and "rack" not in system.shared:
+        raise click.UsageError(f"--rack applies to involute gears, not to --profile {system.name}")
     if rack:
         in_mesh = not (kerf_mm > 0.0 or out.sheet)
         rack_parts = build_rack_pair(
@@ -281,7 +282,11 @@ def pair(
         return Job(out, lambda: out.encode(rack_parts(), apart=kerf_mm > 0.0))
     if rack_height_mm is not None:
         raise click.UsageError("--rack-height applies to --rack")
-    spec = build_pair(kw) if profile == "involute" else build_system_pair(profile, kw)
+    if not (system.needs_mate or the_involute(system)):
+        raise click.UsageError(
+            f"`pair` draws involute pairs and --profile {mate_systems()}, not {system.name}"
+        )
+    spec = build_system_pair(system, kw) if system.needs_mate else build_pair(kw)
 
     def make() -> bytes:
         from gearsvg.assembly.pair import laid_apart, pair_motion, pair_parts

@@ -19,31 +19,9 @@ if TYPE_CHECKING:
     from gearsvg.parts.spec import GearSpec
 
 
-#: How ``info`` labels each dimension that the library returns (gearsvg.parts.dimensions,
-#: gearsvg.assembly.pair.mesh_dimensions), by its key.
+#: How ``info`` labels each row of a pair's mesh (gearsvg.assembly.pair.mesh_dimensions), by its
+#: key; a gear's rows are labelled by its tooth system (ToothSystem.labels).
 LABELS = {
-    "kind": "kind",
-    "module_mm": "module",
-    "diametral_pitch": "diametral pitch (teeth per inch)",
-    "circular_pitch_in": "circular pitch (inches)",
-    "teeth": "teeth",
-    "pressure_angle_deg": "pressure angle",
-    "shift": "profile shift",
-    "root": "root",
-    "pitch_diameter_mm": "pitch diameter",
-    "base_diameter_mm": "base diameter",
-    "tip_diameter_mm": "tip diameter",
-    "root_diameter_mm": "root diameter",
-    "circular_pitch_mm": "circular pitch",
-    "tooth_thickness_mm": "tooth thickness (pitch circle)",
-    "addendum_mm": "addendum",
-    "dedendum_mm": "dedendum",
-    "fillet_radius_mm": "fillet radius",
-    "form_diameter_mm": "involute starts at diameter",
-    "tip_land_mm": "tip land",
-    "rim_diameter_mm": "rim diameter",
-    "bore_mm": "bore diameter",
-    "fillet_note": "fillet radius is the",
     "mate_teeth": "mate",
     "mate_kind": "mate kind",
     "center_distance_mm": "centre distance",
@@ -54,29 +32,14 @@ LABELS = {
     "contact_ratio": "contact ratio",
     "backlash_mm": "backlash",
     "backlash_by": "backlash made by",
-    # Cycloidal and lantern gears (gearsvg.parts.system_dimensions).
-    "ratio": "ratio",
-    "addendum_factor": "addendum factor f (BS 978-2)",
-    "ogive_radius_factor": "ogive radius factor fr",
-    "generating_radius_mm": "generating circle radius",
-    "addendum_form": "addendum form",
-    "pinion_profile": "pinion profile",
-    "leaf_thickness_mm": "leaf thickness (pitch circle)",
-    "pins": "pins",
-    "pin_diameter_mm": "pin diameter",
-    "clearance_mm": "root clearance",
-    "pin_circle_diameter_mm": "pin circle diameter",
-    "disc_diameter_mm": "disc diameter",
-    "pins_inner_diameter_mm": "pins' inner diameter",
     "least_gap_mm": "least gap through a pitch",
 }
 
 Row = tuple[str, str, "float | int | str"]
 
 
-def _rows(values: dict[str, float | int | str], internal: bool = False) -> list[Row]:
+def _rows(values: dict[str, float | int | str], labels: dict[str, str] = LABELS) -> list[Row]:
     """(label, json key, value) for every dimension, in the library's order."""
-    labels = dict(LABELS, form_diameter_mm="involute ends at diameter") if internal else LABELS
     return [(labels[key], key, v) for key, v in values.items()]
 
 
@@ -84,7 +47,7 @@ def _info_rows(spec: GearSpec) -> list[Row]:
     """(label, json key, value) for every dimension of the gear that ``info`` prints."""
     from gearsvg.parts.dimensions import gear_dimensions
 
-    return _rows(library(lambda: gear_dimensions(spec)), spec.internal)
+    return _rows(library(lambda: gear_dimensions(spec)), spec.system.labels(spec.tooth))
 
 
 def _mesh_rows(pair: PairSpec, rep: MeshReport) -> list[Row]:
@@ -142,7 +105,10 @@ def info(as_json: bool, mate: int | None, backlash_by: str, units: str, **kw: An
     """
     import json
 
-    if kw.get("profile", "involute") != "involute":
+    from gearsvg.cli.profile import system_named
+
+    system = system_named(kw.get("profile", "involute"))
+    if system.needs_mate:
         _system_info(mate, as_json, kw)
         return
     if mate is None:
@@ -192,34 +158,32 @@ def info(as_json: bool, mate: int | None, backlash_by: str, units: str, **kw: An
 def _system_info(mate: int | None, as_json: bool, kw: dict[str, Any]) -> None:
     """``info --profile cycloidal|lantern --mate N``: both gears of the pair (the -z gear
     drives) and the mesh, checked by rotation (gearsvg.assembly.profile_mesh)."""
-    import functools
     import json
 
     from gearsvg.assembly.pair import build_profile_pair, pair_report
     from gearsvg.assembly.profile_mesh import profile_mesh_dimensions
-    from gearsvg.cli.profile import need_mate, take_profile
-    from gearsvg.parts.system_dimensions import system_dimensions
+    from gearsvg.cli.profile import need_mate, own_options, take_profile
 
-    profile = take_profile(kw)
-    mate = need_mate(profile, mate)
+    system = take_profile(kw)
+    mate = need_mate(system, mate)
     if kw.pop("role", None) is not None:
         raise click.UsageError("--role applies to `gear`; info --mate reports both gears")
+    own = own_options(system, kw)
     pr = library(
         lambda: build_profile_pair(
-            profile,
+            system.name,
             kw["module_mm"],
             kw["teeth"],
             mate,
             backlash_mm=kw["backlash_mm"] or None,
-            pin_diameter_mm=kw.get("pin_diameter_mm"),
-            addendum_form=kw.get("addendum_form"),
             bore_mm=kw.get("bore_mm"),
+            **own,
         ),
         usage=True,
     )
     rep = library(lambda: pair_report(pr))
     names = pr.names or ("driver", "driven")
-    parts = [_rows(library(functools.partial(system_dimensions, g))) for g in (pr.pinion, pr.mate)]
+    parts = [_info_rows(g) for g in (pr.pinion, pr.mate)]
     mesh = _rows(profile_mesh_dimensions(pr, rep))
     if as_json:
         doc: dict[str, Any] = {

@@ -26,6 +26,8 @@ from gearsvg.limits import (
     STANDARD_FILLET,
 )
 from gearsvg.numfmt import DEFAULT_DECIMALS
+from gearsvg.profiles.registry import PROFILES, declared_options, get
+from gearsvg.profiles.system import OptionDecl
 
 F = TypeVar("F", bound=Callable[..., Any])
 
@@ -46,6 +48,28 @@ ROOT_FORMS = (
 
 #: A ring mate's rim, where a command draws one.
 RING_RIM_HELP = "Ring's rim diameter in mm."
+
+
+def _profile_help() -> str:
+    """The built-in systems' summaries: "involute, cycloidal (…) or lantern (…)"."""
+    summaries = [get(name).summary for name in PROFILES]
+    return f"{', '.join(summaries[:-1])} or {summaries[-1]}"
+
+
+def _opt(decl: OptionDecl) -> Opt:
+    """A tooth system's option (plain data) as the command line declares it."""
+    return Opt(
+        decl.name,
+        decl.dest,
+        limit=decl.limit,
+        integer=decl.integer,
+        choices=decl.choices,
+        default=decl.default,
+        show_default=decl.show_default,
+        help=decl.help,
+        default_text=decl.default_text,
+    )
+
 
 #: Every option of every command, declared once, by its long name.
 OPTIONS: dict[str, Opt] = {
@@ -410,43 +434,16 @@ OPTIONS: dict[str, Opt] = {
             flag=True,
             help="Check every entry and list what would be written; write nothing.",
         ),
-        # --- other tooth systems (issue 15): cycloidal (BS 978-2) and lantern gears
+        # --- the tooth system, and the built-in systems' own options (gearsvg.profiles.registry)
         Opt(
             "profile",
-            choices=("involute", "cycloidal", "lantern"),
-            default="involute",
+            choices=PROFILES,
+            registered=True,
+            default=PROFILES[0],
             show_default=True,
-            help="Tooth system: involute, cycloidal (BS 978-2 clock wheel and pinion, needs --mate) "
-            "or lantern (a wheel and a disc of pins, needs --mate).",
+            help=f"Tooth system: {_profile_help()}.",
         ),
-        Opt(
-            "role",
-            choices=("wheel", "pinion"),
-            help="Cycloidal or lantern gear: draw the wheel or its pinion (a lantern: the disc of pins).",
-            default_text="the gear with fewer teeth than its --mate is the pinion",
-        ),
-        Opt(
-            "addendum-form",
-            choices=("exact", "ogive"),
-            help="Cycloidal wheel's addendum: the exact epicycloid at the standard's height f·m, "
-            "or BS 978-2's ogive, an arc of radius fr·m through the pitch point and the tip.",
-            default_text="exact",
-        ),
-        Opt(
-            "pin-diameter",
-            "pin_diameter_mm",
-            limit="pin-diameter",
-            help="Diameter of the pins, mm: a lantern's (and of their holes in its disc), or a "
-            "cycloidal drive's ring pins D.",
-            default_text="π·m/2 for a lantern",
-        ),
-        Opt(
-            "plates",
-            choices=("1", "2"),
-            default="1",
-            show_default=True,
-            help="Lantern: draw one disc of pin holes, or two (one for each end of the pins).",
-        ),
+        *(_opt(decl) for decl, _ in declared_options().values()),
     )
 }
 
@@ -508,8 +505,8 @@ def gear_options(f: F) -> F:
     )
 
 
-#: The tooth system and what the cycloidal and lantern systems need besides (issue 15).
-profile_options = options("profile", "role", "addendum-form", "pin-diameter")
+#: The tooth system and what the built-in systems' specs take besides.
+profile_options = options("profile", *(d.name for d, _ in declared_options().values() if d.spec))
 
 
 #: Kerf and marks: shared by every drawing command.
@@ -579,10 +576,8 @@ def pair_options(f: F) -> F:
             option("mate-bore"),
             option("outer-diameter", help=RING_RIM_HELP),
             option("rack-height"),
-            option("profile"),
-            option("addendum-form"),
-            option("pin-diameter"),
-            option("plates"),
+            # A pair's roles are its own: the gear of --teeth drives.
+            options("profile", *(d.name for d, _ in declared_options().values() if d.name != "role")),
         ],
     )
 

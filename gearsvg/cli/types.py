@@ -15,7 +15,7 @@ import click
 from gearsvg.limits import LIMITS, MM_PER_INCH
 from gearsvg.numfmt import fmt_mm
 
-__all__ = ["Bounded", "GearsvgOption", "Pair2", "Shift", "resolve_module"]
+__all__ = ["Bounded", "GearsvgOption", "Pair2", "Shift", "SystemName", "resolve_module"]
 
 
 class Bounded(click.ParamType):  # type: ignore[type-arg]
@@ -78,15 +78,33 @@ def resolve_module(kw: dict[str, Any]) -> float:
 
 
 class Shift(click.ParamType):  # type: ignore[type-arg]
-    """A profile shift coefficient, or ``auto``."""
+    """A profile shift coefficient within ``LIMITS[key]``, or ``auto``."""
 
     name = "X|auto"
     toml_types = (int, float, str)
 
+    def __init__(self, key: str = "shift") -> None:
+        self.key = key
+
     def convert(self, value: Any, param: click.Parameter | None, ctx: click.Context | None) -> Any:
         if isinstance(value, str) and value.strip().lower() == "auto":
             return "auto"
-        return Bounded("shift").convert(value, param, ctx)
+        return Bounded(self.key).convert(value, param, ctx)
+
+
+class SystemName(click.Choice):  # type: ignore[type-arg]
+    """A tooth system's name: a built-in one (the choices), or one registered through the
+    entry points (gearsvg.profiles.registry), which are looked up only for another name."""
+
+    def convert(self, value: Any, param: click.Parameter | None, ctx: click.Context | None) -> Any:
+        if value in self.choices:
+            return value
+        from gearsvg.profiles.registry import names
+
+        known = names()
+        if value in known:
+            return value
+        return click.Choice(list(known)).convert(value, param, ctx)
 
 
 class Pair2(click.ParamType):  # type: ignore[type-arg]
@@ -173,6 +191,8 @@ class Opt:
     #: Two numbers WxH (a keyway, a sheet).
     pair: bool = False
     choices: tuple[str, ...] | None = None
+    #: ``choices`` that registered tooth systems extend (--profile: :class:`SystemName`).
+    registered: bool = False
     #: A flag (given or not), or a plain string when neither this nor the above.
     flag: bool = False
     default: Any = None
@@ -196,9 +216,11 @@ class Opt:
         if self.limit is not None and self.pair:
             return Pair2(self.limit, auto=self.auto)
         if self.limit is not None and self.auto:
-            return Shift()
+            return Shift(self.limit)
         if self.limit is not None:
             return Bounded(self.limit, integer=self.integer)
+        if self.choices is not None and self.registered:
+            return SystemName(list(self.choices))
         if self.choices is not None:
             return click.Choice(list(self.choices))
         return None

@@ -74,9 +74,9 @@ def exact_flank(spec: GearSpec, offset_mm: float = 0.0) -> tuple[float, float]:
     e its space width); offset by d into the waste it is the same involute turned by ∓d/Rb
     (outwards for an external gear, into the space for a ring).
     """
-    rb = spec.base_radius_mm
-    phi = spec.pressure_angle
-    width = spec.space_width_mm if spec.internal else spec.tooth_thickness_mm
+    rb = spec.involute.base_radius_mm
+    phi = spec.involute.pressure_angle
+    width = spec.involute.space_width_mm if spec.internal else spec.involute.tooth_thickness_mm
     beta_b = width / (2.0 * spec.pitch_radius_mm) + (math.tan(phi) - phi)
     turn = offset_mm / rb
     return rb, -beta_b + (turn if spec.internal else -turn)
@@ -84,7 +84,7 @@ def exact_flank(spec: GearSpec, offset_mm: float = 0.0) -> tuple[float, float]:
 
 def drawn_flank(spec: GearSpec, offset_mm: float = 0.0) -> DrawnFlank:
     """Find tooth 0's lower-flank segments in the drawn contour, with the exact involute."""
-    period = tooth_period(spec.tooth, offset_mm)
+    period = tooth_period(spec.involute, offset_mm)
     contour = toothed_contour(spec, offset_mm)
     # The contour starts with tooth 0's period, segment for segment.
     first = next(i for i, s in enumerate(period.segments) if s is period.flank_segments[0])
@@ -255,7 +255,7 @@ def _published_flank(spec: GearSpec) -> tuple[tuple[Cubic, Cubic], float, float]
     when that is above the base circle), fm = fs + (fe − fs)/4, fe = 1.
     """
     m = spec.module_mm
-    rp, rb = spec.pitch_radius_mm, spec.base_radius_mm
+    rp, rb = spec.pitch_radius_mm, spec.involute.base_radius_mm
     ra = rp + m
     rroot = rp - 1.25 * m
     frad = 1.5 * 0.25 * m
@@ -286,7 +286,7 @@ def accuracy_report(
     t_lo, t_hi = fl.theta_lo, fl.theta_hi
     rows = []
     published = None
-    if spec.fit == "higuchi" and spec.curves == "cubic" and not spec.internal and offset_mm == 0.0:
+    if spec.involute.fit == "higuchi" and spec.curves == "cubic" and not spec.internal and offset_mm == 0.0:
         published = _published_flank(spec)
     for f in ARTICLE_FRACTIONS:
         th = math.sqrt(t_lo * t_lo + f * (t_hi * t_hi - t_lo * t_lo))
@@ -330,9 +330,9 @@ def accuracy_report(
         pub_max = max(max_deviation_mm(c, 1.0, 0.0) for c in pcs) * rb
         pub_gap = (pcs[0].p3 - pcs[1].p0).norm() * rb
     return AccuracyReport(
-        spec.fit,
+        spec.involute.fit,
         spec.curves,
-        curve_tolerance_mm(spec.tooth),
+        curve_tolerance_mm(spec.involute),
         output,
         decimals,
         spec.pitch_diameter_mm,

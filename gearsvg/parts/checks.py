@@ -20,6 +20,7 @@ import math
 
 from gearsvg.numfmt import fmt_mm
 from gearsvg.parts.spec import GearSpec
+from gearsvg.profiles.involute_spec import is_involute
 from gearsvg.profiles.rackcut import least_undercut_free_shift
 from gearsvg.profiles.registry import warnings_of
 from gearsvg.profiles.tooth import root_form, tip_land_mm, tooth_period
@@ -51,7 +52,7 @@ SHIFT_SLACK = 0.01
 
 def tip_land_warning(spec: GearSpec, name: str = "gear") -> list[str]:
     """Pointed teeth: the tip land, 2·ra·(β_b − inv α_a), under POINTED_TIP_LAND·m."""
-    land = tip_land_mm(spec.tooth)
+    land = tip_land_mm(spec.involute)
     least = POINTED_TIP_LAND * spec.module_mm
     if land >= least:
         return []
@@ -68,23 +69,20 @@ def undercut_warning(spec: GearSpec, name: str = "gear") -> list[str]:
     """
     if spec.internal:
         return []
-    x_min = least_undercut_free_shift(spec.teeth, spec.pressure_angle, spec.ha, spec.hf, spec.rack_tip)
-    if spec.shift >= x_min - SHIFT_SLACK:
+    t = spec.involute
+    x_min = least_undercut_free_shift(spec.teeth, t.pressure_angle, t.ha, t.hf, t.rack_tip)
+    if t.shift >= x_min - SHIFT_SLACK:
         return []
-    cut = (
-        "is drawn undercut, as the rack cuts it"
-        if root_form(spec.tooth) == "generated"
-        else "has an arc root"
-    )
+    cut = "is drawn undercut, as the rack cuts it" if root_form(t) == "generated" else "has an arc root"
     return [
-        f"undercut: the {name} ({spec.teeth} teeth, shift {fmt_mm(spec.shift)}) needs a shift of at least "
+        f"undercut: the {name} ({spec.teeth} teeth, shift {fmt_mm(t.shift)}) needs a shift of at least "
         f"{fmt_mm(x_min)} for a rack to cut it without undercut; it {cut}"
     ]
 
 
 def form_radius_mm(spec: GearSpec) -> float:
     """Where the drawn involute starts: Rb·√(1 + θ_lo²), θ_lo the flank's first roll angle."""
-    fl = tooth_period(spec.tooth).flank
+    fl = tooth_period(spec.involute).flank
     return fl.base_radius * math.sqrt(1.0 + fl.theta_lo**2)
 
 
@@ -104,11 +102,11 @@ def form_warning(spec: GearSpec, name: str = "gear") -> list[str]:
 
 def ring_tip_warning(spec: GearSpec, name: str = "ring") -> list[str]:
     """A ring's tips inside its base circle: there the flanks are radial lines, not involutes."""
-    if not spec.internal or spec.tip_radius_mm >= spec.base_radius_mm:
+    if not spec.internal or spec.tip_radius_mm >= spec.involute.base_radius_mm:
         return []
     return [
         f"the {name}'s tips ({fmt_mm(spec.tip_diameter_mm)} mm) lie inside its base circle "
-        f"({fmt_mm(spec.base_diameter_mm)} mm): the flanks there are radial, not involute"
+        f"({fmt_mm(spec.involute.base_diameter_mm)} mm): the flanks there are radial, not involute"
     ]
 
 
@@ -144,8 +142,8 @@ def gear_warnings(spec: GearSpec, name: str = "gear") -> list[str]:
     A gear of another tooth system has its system's own warnings
     (gearsvg.profiles.registry.warnings_of) in place of the involute's, and the same webs.
     """
-    if spec.profile != "involute":
-        return list(warnings_of(spec.profile_spec)) + web_warnings(spec, name)
+    if not is_involute(spec.tooth):
+        return list(warnings_of(spec.tooth)) + web_warnings(spec, name)
     if spec.internal and name == "gear":
         name = "ring"
     return (

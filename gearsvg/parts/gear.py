@@ -7,7 +7,6 @@ and inner contours come first so that a laser cuts the holes before the part fal
 from __future__ import annotations
 
 import math
-from dataclasses import replace
 
 from gearsvg.geometry import (
     Arc,
@@ -43,9 +42,10 @@ def judged_as_drawn_by_default(spec: GearSpec) -> GearSpec:
     """The gear drawn the default way (two cubics per flank, within 0.03 µm/mm of the involute):
     what mesh checks turn, so that a verdict (a collision, a gap) is the gear's and the same for
     SVG and DXF at any tolerance, as the root choice is (gearsvg.profiles.tooth.choose_root)."""
-    if spec.profile != "involute" or (spec.curves == "cubic" and spec.tolerance_mm is None):
+    # A gear designed for its mate is judged as drawn (gearsvg.assembly.profile_mesh).
+    if spec.system.needs_mate or (spec.curves == "cubic" and spec.tolerance_mm is None):
         return spec
-    return replace(spec, curves="cubic", tolerance_mm=None)
+    return spec.with_tooth(curves="cubic", tolerance_mm=None)
 
 
 def toothed_contour(spec: GearSpec, offset_mm: float = 0.0) -> Contour:
@@ -55,7 +55,7 @@ def toothed_contour(spec: GearSpec, offset_mm: float = 0.0) -> Contour:
     ``offset_mm`` (half the kerf) moves it into the waste.  Every tooth system's period comes
     through the one dispatch, gearsvg.profiles.registry.period_of.
     """
-    period = period_of(spec.profile_spec, offset_mm)
+    period = period_of(spec.tooth, offset_mm)
     return Contour.patterned(period.segments, spec.teeth, period.pitch_angle)
 
 
@@ -67,7 +67,7 @@ def label_height_mm(spec: GearSpec) -> float:
 def gear_label(spec: GearSpec) -> str:
     """The label: teeth, module and pressure angle (or the tooth system), in ASCII (every DXF
     reader shows it)."""
-    kind = f"{fmt(spec.pressure_angle_deg, 2)}deg" if spec.profile == "involute" else spec.profile
+    kind = f"{fmt(spec.involute.pressure_angle_deg, 2)}deg" if spec.profile == "involute" else spec.profile
     return f"z={spec.teeth} m={fmt(spec.module_mm, 4)} {kind}"
 
 
@@ -107,7 +107,7 @@ def gear_part(spec: GearSpec, kerf_mm: float = 0.0, marks: bool = False, name: s
         assert rim is not None
         mk = gear_marks(spec, arm) if marks else ()
         return Part(name, (teeth.reversed(), circle_contour(rim / 2.0 + d)), mk)
-    holes = (*hub_contours(spec.hub_holes, spec.root_radius_mm, d), *profile_holes(spec.profile_spec, d))
+    holes = (*hub_contours(spec.hub_holes, spec.root_radius_mm, d), *profile_holes(spec.tooth, d))
     mk = gear_marks(spec, arm, ORIGIN, holes) if marks else ()
     return Part(name, (*holes, teeth), mk)
 

@@ -30,7 +30,7 @@ def profile_deviation(
 ) -> tuple[PieceDeviation, ...]:
     """Each exact curve of tooth 0, measured at ``per_segment`` points of each drawn segment."""
     out = []
-    for piece in pieces_of(spec.profile_spec, offset_mm):
+    for piece in pieces_of(spec.tooth, offset_mm):
         worst = 0.0
         n = len(piece.segments)
         # A mirrored (upper) flank is drawn from the tip down: its segments run t1 to t0.

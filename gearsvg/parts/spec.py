@@ -12,125 +12,133 @@ dedendum 1.25·m and root fillet radius 0.375·m (1.5 × the clearance 0.25·m);
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, replace
 from typing import Any
 
 from gearsvg.errors import GeometryError
 from gearsvg.limits import check_range
 from gearsvg.numfmt import fmt_mm
 from gearsvg.parts.hub import HubSpec
-from gearsvg.profiles.involute_spec import InvoluteSpec
-from gearsvg.profiles.registry import ToothSystem, profile_of
+from gearsvg.profiles.involute_spec import InvoluteSpec, involute_teeth
+from gearsvg.profiles.registry import profile_of, system_of
+from gearsvg.profiles.system import ToothSpec, ToothSystem
 
-__all__ = ["GearSpec", "GeometryError", "HubSpec", "InvoluteSpec"]
+__all__ = ["BODY_FIELDS", "GearSpec", "GeometryError", "HubSpec", "InvoluteSpec"]
 
 
-@dataclass(frozen=True)
+#: The gear body's own fields: everything of a GearSpec that is not its teeth.
+BODY_FIELDS = ("bore_mm", "outer_diameter_mm", "hub")
+
+
+@dataclass(frozen=True, init=False)
 class GearSpec:
-    """One spur gear, external or internal (ring): its teeth (an :class:`InvoluteSpec`) and its
-    body (bore, hub, rim).
+    """One gear: its teeth (``tooth``, any tooth system's frozen spec) and its body (bore, hub
+    and holes, a ring's rim), each value held once.
 
-    The constructor takes the teeth's inputs and the body's side by side; ``tooth`` is the
-    profile's own spec made from them, and the teeth's derived values read through to it.
-    Coefficients left as ``None`` take the standard proportions for the gear's kind.
+    ``GearSpec(module_mm=3, teeth=17, pressure_angle_deg=25, bore_mm=8)`` makes an involute
+    gear: the teeth's keywords are InvoluteSpec's, the body's :data:`BODY_FIELDS`.  Another
+    tooth system's gear is :meth:`of` its spec.  ``dataclasses.replace`` with a tooth field
+    (``shift``) replaces it in the teeth, so that what is held is what is drawn; a field the
+    teeth do not have is refused.
     """
 
-    module_mm: float
-    teeth: int
-    pressure_angle_deg: float = 20.0
-    internal: bool = False
-    addendum_coef: float | None = None
-    dedendum_coef: float | None = None
-    fillet_coef: float | None = None
-    bore_mm: float | None = None
-    outer_diameter_mm: float | None = None
-    fit: str = "minimax"
-    #: Circumferential backlash (mm, on the pitch circle) this gear makes by thinning its
-    #: teeth: each tooth is jt/2 thinner, the gear's share of a pair's jt.
-    backlash_mm: float = 0.0
-    #: Profile shift coefficient x: the generating rack moved x·m outwards.  For a ring, x > 0
-    #: moves its teeth outwards (its spaces, shaped like external teeth, get x).
-    shift: float = 0.0
-    #: Root form: "arc" (the article's tangent arc), "generated" (cut by the ISO 53 basic rack:
-    #: trochoidal fillet, undercut included) or "auto" (see gearsvg.profiles.rackcut.choose_root).
-    root: str = "auto"
-    #: Tip radius of the cutting rack, × m; None: ISO 53's 0.38, or the largest that fits the
-    #: rack's tip (at 25°, 0.318).
-    rack_tip_coef: float | None = None
+    #: The teeth, as their tooth system draws them (gearsvg.profiles.system.ToothSpec).
+    tooth: ToothSpec
+    bore_mm: float | None
+    #: A ring's outer rim diameter; None: root diameter + 6·m.
+    outer_diameter_mm: float | None
     #: Holes in the body besides a plain bore: flats, hex, keyway, bolt circle, spokes.
-    hub: HubSpec = field(default_factory=HubSpec)
-    #: Largest deviation (mm) of each drawn flank and generated root from the exact curve; None:
-    #: two cubics per flank, or 1 µm for arcs and lines (gearsvg.profiles.tooth.CURVE_TOLERANCE_MM).
-    tolerance_mm: float | None = None
-    #: How flanks and generated roots are drawn: "cubic", "arc" or "line" (CURVE_FORMS).
-    curves: str = "cubic"
-    #: Another tooth system's own spec (gearsvg.profiles.registry: a cycloidal wheel or pinion,
-    #: a lantern wheel or disc), given by :meth:`of`; None: the involute of the fields above.
-    system: Any = None
-    #: The teeth alone, as their profile draws them: ``system``, or the involute made by
-    #: __post_init__ from the fields above.
-    profile_spec: ToothSystem = field(init=False, repr=False, compare=False)
+    hub: HubSpec
+
+    def __init__(
+        self,
+        module_mm: float | None = None,
+        teeth: int | None = None,
+        *,
+        tooth: ToothSpec | None = None,
+        bore_mm: float | None = None,
+        outer_diameter_mm: float | None = None,
+        hub: HubSpec | None = None,
+        **tooth_fields: Any,
+    ) -> None:
+        if tooth is None:
+            if module_mm is None or teeth is None:
+                raise TypeError("GearSpec needs module_mm and teeth (an involute), or GearSpec.of(teeth)")
+            tooth = InvoluteSpec(module_mm, teeth, **tooth_fields)
+        else:
+            if module_mm is not None:
+                tooth_fields["module_mm"] = module_mm
+            if teeth is not None:
+                tooth_fields["teeth"] = teeth
+            if tooth_fields:
+                tooth = _replace_teeth(tooth, tooth_fields)
+        object.__setattr__(self, "tooth", tooth)
+        object.__setattr__(self, "bore_mm", bore_mm)
+        object.__setattr__(self, "outer_diameter_mm", outer_diameter_mm)
+        object.__setattr__(self, "hub", HubSpec() if hub is None else hub)
+        self._check_body(tooth)
 
     @classmethod
-    def of(cls, system: ToothSystem, **body: Any) -> GearSpec:
-        """A gear whose teeth are ``system`` (any tooth system's spec), with the body ``body``
-        (bore_mm, hub)."""
-        return cls(
-            module_mm=system.module_mm,
-            teeth=system.teeth,
-            tolerance_mm=system.tolerance_mm,
-            curves=system.curves,
-            system=system,
-            **body,
+    def of(cls, tooth: ToothSpec, **body: Any) -> GearSpec:
+        """A gear whose teeth are ``tooth`` (any tooth system's spec), with the body ``body``
+        (:data:`BODY_FIELDS`); ValueError for anything else, such as another system's options."""
+        system_of(tooth)  # a tooth system's spec, or TypeError
+        other = sorted(set(body) - set(BODY_FIELDS))
+        if other:
+            raise ValueError(
+                f"{', '.join(other)} {'is' if len(other) == 1 else 'are'} not "
+                f"of a {profile_of(tooth)} gear's body, which takes {', '.join(BODY_FIELDS)}: "
+                "give the teeth's own values to their spec"
+            )
+        return cls(tooth=tooth, **body)
+
+    def with_tooth(self, **changes: Any) -> GearSpec:
+        """This gear with ``changes`` to its teeth's own fields (``shift``, ``fit``…)."""
+        return GearSpec(
+            tooth=_replace_teeth(self.tooth, changes),
+            bore_mm=self.bore_mm,
+            outer_diameter_mm=self.outer_diameter_mm,
+            hub=self.hub,
         )
 
     @property
     def profile(self) -> str:
-        """The tooth system: "involute", "cycloidal" or "lantern"."""
-        return profile_of(self.profile_spec)
+        """The tooth system's name (a key of gearsvg.profiles.registry)."""
+        return profile_of(self.tooth)
 
     @property
-    def tooth(self) -> InvoluteSpec:
-        """The involute teeth (what the involute's reports and checks read)."""
-        t = self.profile_spec
-        if not isinstance(t, InvoluteSpec):
-            raise TypeError(f"a {self.profile} gear has no involute teeth")
-        return t
+    def system(self) -> ToothSystem:
+        """The tooth system the teeth belong to."""
+        return system_of(self.tooth)
 
-    def __post_init__(self) -> None:
-        if self.system is not None:
-            self._post_init_system()
-            return
-        tooth = InvoluteSpec(
-            module_mm=self.module_mm,
-            teeth=self.teeth,
-            pressure_angle_deg=self.pressure_angle_deg,
-            internal=self.internal,
-            addendum_coef=self.addendum_coef,
-            dedendum_coef=self.dedendum_coef,
-            fillet_coef=self.fillet_coef,
-            fit=self.fit,
-            backlash_mm=self.backlash_mm,
-            shift=self.shift,
-            root=self.root,
-            rack_tip_coef=self.rack_tip_coef,
-            tolerance_mm=self.tolerance_mm,
-            curves=self.curves,
-        )
-        object.__setattr__(self, "profile_spec", tooth)
-        self._check_body(tooth)
+    @property
+    def involute(self) -> InvoluteSpec:
+        """The involute teeth (what the involute's own reports and checks read); TypeError for
+        another tooth system's."""
+        return involute_teeth(self.tooth)
 
-    def _post_init_system(self) -> None:
-        sys_ = self.system
-        profile_of(sys_)  # a tooth system, or TypeError
-        if (sys_.module_mm, sys_.teeth) != (self.module_mm, self.teeth):
-            raise ValueError("module and teeth are the tooth system's: make the gear with GearSpec.of")
-        if self.internal:
-            raise ValueError(f"a {profile_of(sys_)} gear is external")
-        object.__setattr__(self, "profile_spec", sys_)
-        self._check_body(sys_)
+    # The contract's members every tooth system's spec has (ToothSpec), read through.
+    @property
+    def module_mm(self) -> float:
+        return self.tooth.module_mm
 
-    def _check_body(self, tooth: ToothSystem) -> None:
+    @property
+    def teeth(self) -> int:
+        return self.tooth.teeth
+
+    @property
+    def internal(self) -> bool:
+        return self.tooth.internal
+
+    @property
+    def curves(self) -> str:
+        return self.tooth.curves
+
+    @property
+    def tolerance_mm(self) -> float | None:
+        return self.tooth.tolerance_mm
+
+    def _check_body(self, tooth: ToothSpec) -> None:
         if self.internal and self.bore_mm is not None:
             raise ValueError("bore applies to external gears; a ring's size is set by outer-diameter")
         if self.internal and self.hub != HubSpec():
@@ -157,88 +165,32 @@ class GearSpec:
             )
 
     @property
-    def ha(self) -> float:
-        return self.tooth.ha
-
-    @property
-    def hf(self) -> float:
-        return self.tooth.hf
-
-    @property
-    def rho_f(self) -> float:
-        return self.tooth.rho_f
-
-    @property
-    def fillet_reduced(self) -> bool:
-        return self.tooth.fillet_reduced
-
-    @property
-    def pressure_angle(self) -> float:
-        return self.tooth.pressure_angle
-
-    @property
     def pitch_radius_mm(self) -> float:
-        return self.profile_spec.pitch_radius_mm
-
-    @property
-    def base_radius_mm(self) -> float:
-        return self.tooth.base_radius_mm
-
-    @property
-    def addendum_mm(self) -> float:
-        return self.tooth.addendum_mm
-
-    @property
-    def dedendum_mm(self) -> float:
-        return self.tooth.dedendum_mm
-
-    @property
-    def fillet_radius_mm(self) -> float:
-        return self.tooth.fillet_radius_mm
+        return self.tooth.pitch_radius_mm
 
     @property
     def tip_radius_mm(self) -> float:
-        return self.profile_spec.tip_radius_mm
+        return self.tooth.tip_radius_mm
 
     @property
     def root_radius_mm(self) -> float:
-        return self.profile_spec.root_radius_mm
+        return self.tooth.root_radius_mm
 
     @property
     def pitch_diameter_mm(self) -> float:
-        return self.profile_spec.pitch_diameter_mm
-
-    @property
-    def base_diameter_mm(self) -> float:
-        return self.tooth.base_diameter_mm
+        return self.tooth.pitch_diameter_mm
 
     @property
     def tip_diameter_mm(self) -> float:
-        return self.profile_spec.tip_diameter_mm
+        return self.tooth.tip_diameter_mm
 
     @property
     def root_diameter_mm(self) -> float:
-        return self.profile_spec.root_diameter_mm
+        return self.tooth.root_diameter_mm
 
     @property
     def circular_pitch_mm(self) -> float:
-        return self.profile_spec.circular_pitch_mm
-
-    @property
-    def tooth_thickness_mm(self) -> float:
-        return self.tooth.tooth_thickness_mm
-
-    @property
-    def space_width_mm(self) -> float:
-        return self.tooth.space_width_mm
-
-    @property
-    def rack_tip(self) -> float:
-        return self.tooth.rack_tip
-
-    @property
-    def base_half_angle(self) -> float:
-        return self.tooth.base_half_angle
+        return self.tooth.circular_pitch_mm
 
     @property
     def rim_diameter_mm(self) -> float | None:
@@ -255,3 +207,16 @@ class GearSpec:
         if self.bore_mm is None or self.hub.bore_mm is not None:
             return self.hub
         return replace(self.hub, bore_mm=self.bore_mm)
+
+
+def _replace_teeth(tooth: ToothSpec, changes: dict[str, Any]) -> ToothSpec:
+    """``tooth`` with ``changes`` to its own fields; ValueError naming those it has not."""
+    try:
+        changed: ToothSpec = replace(tooth, **changes)  # type: ignore[type-var]
+    except TypeError:
+        names = ", ".join(sorted(changes))
+        raise ValueError(
+            f"{names}: not all are fields of a {profile_of(tooth)} gear's teeth "
+            f"({type(tooth).__name__}) or of its body ({', '.join(BODY_FIELDS)})"
+        ) from None
+    return changed

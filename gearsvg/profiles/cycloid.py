@@ -85,6 +85,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field
 from functools import lru_cache
+from typing import ClassVar
 
 from gearsvg.errors import GeometryError
 from gearsvg.geometry import Arc, Line, Segment, Vec, polar
@@ -189,6 +190,11 @@ class CycloidalSpec(Diameters):
     teeth than its wheel is drawn, with a warning from :func:`cycloid_warnings`).
     """
 
+    #: The tooth system it belongs to (gearsvg.profiles.registry).
+    tooth_system: ClassVar[str] = "cycloidal"
+    #: Its teeth point outwards.
+    internal: ClassVar[bool] = False
+
     module_mm: float
     teeth: int
     mate_teeth: int
@@ -223,8 +229,7 @@ class CycloidalSpec(Diameters):
                 raise ValueError(f"{name} must be a whole number, not {n!r}")
         check_range("module", self.module_mm)
         check_range("teeth", self.teeth)
-        if not 3 <= self.mate_teeth <= 20000:
-            raise ValueError(f"mate-teeth {self.mate_teeth} is outside the allowed range 3 to 20000")
+        check_range("teeth", self.mate_teeth, "mate-teeth")
         if self.role not in ROLES:
             raise ValueError(f"role {self.role!r} is not one of {', '.join(ROLES)}")
         if self.addendum_form is None:

@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
+from typing import ClassVar
 
 from gearsvg.errors import GeometryError
 from gearsvg.limits import EXTERNAL_PROPORTIONS, INTERNAL_PROPORTIONS, ISO53_RACK_TIP, check_range
@@ -23,7 +24,7 @@ from gearsvg.profiles.involute import FITS, inv
 from gearsvg.profiles.period import Diameters
 from gearsvg.profiles.rackcut import largest_rack_tip
 
-__all__ = ["EXTERNAL_PROPORTIONS", "INTERNAL_PROPORTIONS", "InvoluteSpec"]
+__all__ = ["EXTERNAL_PROPORTIONS", "INTERNAL_PROPORTIONS", "InvoluteSpec", "involute_teeth", "is_involute"]
 
 
 #: How curves are drawn: cubic Béziers (SVG, DXF splines), circular arcs (biarcs, DXF
@@ -84,6 +85,9 @@ class InvoluteSpec(Diameters):
     Coefficients left as ``None`` take the standard proportions for the gear's kind.  The
     gear's body (bore, hub, rim) is not here: gearsvg.parts.spec.GearSpec composes the two.
     """
+
+    #: The tooth system it belongs to (gearsvg.profiles.registry).
+    tooth_system: ClassVar[str] = "involute"
 
     module_mm: float
     teeth: int
@@ -312,3 +316,19 @@ class InvoluteSpec(Diameters):
         """
         width = self.space_width_mm if self.internal else self.tooth_thickness_mm
         return width / (2.0 * self.pitch_radius_mm) + inv(self.pressure_angle)
+
+
+def is_involute(tooth: object) -> bool:
+    """Whether ``tooth`` is an involute's spec (what the involute's own checks and reports,
+    outside the tooth-system contract, read)."""
+    return isinstance(tooth, InvoluteSpec)
+
+
+def involute_teeth(tooth: object) -> InvoluteSpec:
+    """``tooth`` as the involute's spec, for the involute's own reports and checks; TypeError
+    naming its tooth system for another's."""
+    if not isinstance(tooth, InvoluteSpec):
+        raise TypeError(
+            f"a {getattr(tooth, 'tooth_system', type(tooth).__name__)} gear has no involute teeth"
+        )
+    return tooth

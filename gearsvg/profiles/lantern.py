@@ -61,6 +61,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 from functools import lru_cache
+from typing import ClassVar
 
 from gearsvg.errors import GeometryError
 from gearsvg.geometry import Arc, Contour, Segment, Vec, polar
@@ -113,6 +114,11 @@ DEFAULT_BACKLASH = DEFAULT_BACKLASH_PER_MODULE
 class LanternSpec(Diameters):
     """A wheel of ``teeth`` driving a lantern of ``pins``: their sizes and how the wheel is drawn."""
 
+    #: The tooth system it belongs to (gearsvg.profiles.registry).
+    tooth_system: ClassVar[str] = "lantern"
+    #: Its teeth point outwards.
+    internal: ClassVar[bool] = False
+
     module_mm: float
     teeth: int
     pins: int
@@ -136,8 +142,7 @@ class LanternSpec(Diameters):
                 raise ValueError(f"{name} must be a whole number, not {n!r}")
         check_range("module", self.module_mm)
         check_range("teeth", self.teeth)
-        if not 3 <= self.pins <= 20000:
-            raise ValueError(f"pins {self.pins} is outside the allowed range 3 to 20000")
+        check_range("pins", self.pins)
         if self.pin_diameter_mm is not None and not (0.0 < self.pin_diameter_mm < 1e6):
             raise ValueError(f"pin diameter {fmt_mm(self.pin_diameter_mm)} mm must be positive")
         if self.clearance_mm is not None and not (0.0 <= self.clearance_mm < 1e6):
@@ -378,6 +383,11 @@ class LanternDisc(Diameters):
     Its outline is exact circles, so its period is one arc a pitch long; its root is the pins'
     inner edge r_L − D/2 (a bore must stay inside it).
     """
+
+    #: The tooth system it belongs to (gearsvg.profiles.registry).
+    tooth_system: ClassVar[str] = "lantern"
+    #: Its teeth point outwards.
+    internal: ClassVar[bool] = False
 
     wheel: LanternSpec
 

@@ -1,161 +1,132 @@
-"""The tooth systems, and the one dispatch from a tooth system's spec to its period.
+"""The registry of tooth systems: a name to its system object (gearsvg.profiles.system).
 
-Every profile module turns its own frozen spec into one period of outline (segments and
-pitch angle, as gearsvg.profiles.period describes).  Parts, assemblies and reports ask this
-module for it, never a profile module by name, so that a new tooth system is one module here
-and one line below.  The modules are imported when first used: a run that draws involutes
-does not load the cycloid's.
+The built-in systems are named here with the module that declares each (imported when first
+used: a run that draws involutes does not load the cycloid's).  Other packages register theirs
+through the entry-point group :data:`ENTRY_POINT_GROUP`, each entry point naming a system
+object; they are looked up only for a name that is not built in, or for the full list.
 """
 
 from __future__ import annotations
 
 import importlib
-from typing import TYPE_CHECKING, Any, Protocol
+from functools import cache
+from typing import TYPE_CHECKING, Any
+
+from gearsvg.profiles.system import OptionDecl, ToothSpec, ToothSystem
 
 if TYPE_CHECKING:
-    from gearsvg.geometry import Contour, Segment
+    from gearsvg.geometry import Contour
+    from gearsvg.profiles.period import CurvePiece
+    from gearsvg.profiles.system import PeriodLike
 
-__all__ = ["PROFILES", "ToothSystem", "period_of", "pieces_of", "profile_holes", "profile_of", "warnings_of"]
+__all__ = [
+    "BUILT_IN",
+    "ENTRY_POINT_GROUP",
+    "PROFILES",
+    "ToothSpec",
+    "ToothSystem",
+    "declared_options",
+    "get",
+    "names",
+    "period_of",
+    "pieces_of",
+    "profile_holes",
+    "profile_of",
+    "system_of",
+    "warnings_of",
+]
 
-#: The tooth systems a command's ``--profile`` chooses from; the first is the default.
-PROFILES = ("involute", "cycloidal", "lantern")
+#: The entry-point group another package registers a tooth system in.
+ENTRY_POINT_GROUP = "gearsvg.tooth_systems"
 
-
-class ToothSystem(Protocol):
-    """What every tooth system's spec gives: its size and how its curves are drawn."""
-
-    @property
-    def module_mm(self) -> float: ...
-    @property
-    def teeth(self) -> int: ...
-    @property
-    def curves(self) -> str: ...
-    @property
-    def tolerance_mm(self) -> float | None: ...
-    @property
-    def pitch_radius_mm(self) -> float: ...
-    @property
-    def pitch_diameter_mm(self) -> float: ...
-    @property
-    def tip_radius_mm(self) -> float: ...
-    @property
-    def tip_diameter_mm(self) -> float: ...
-    @property
-    def root_radius_mm(self) -> float: ...
-    @property
-    def root_diameter_mm(self) -> float: ...
-    @property
-    def circular_pitch_mm(self) -> float: ...
-
-
-class PeriodLike(Protocol):
-    @property
-    def segments(self) -> tuple[Segment, ...]: ...
-    @property
-    def pitch_angle(self) -> float: ...
-
-
-#: Spec class name → (profile, module, period function, holes function or "", warnings or "").
-SYSTEMS: dict[str, tuple[str, str, str, str, str]] = {
-    "InvoluteSpec": ("involute", "gearsvg.profiles.tooth", "tooth_period", "", ""),
-    "CycloidalSpec": ("cycloidal", "gearsvg.profiles.cycloid", "cycloid_period", "", "cycloid_warnings"),
-    "LanternSpec": ("lantern", "gearsvg.profiles.lantern", "lantern_wheel_period", "", "lantern_warnings"),
-    "LanternDisc": ("lantern", "gearsvg.profiles.lantern", "lantern_disc_period", "lantern_disc_holes", ""),
+#: The built-in tooth systems, by name, and the module holding each one's ``SYSTEM``; the
+#: first is the default.
+BUILT_IN: dict[str, str] = {
+    "involute": "gearsvg.profiles.sys_involute",
+    "cycloidal": "gearsvg.profiles.sys_cycloidal",
+    "lantern": "gearsvg.profiles.sys_lantern",
 }
 
-
-def _entry(system: object) -> tuple[str, str, str, str, str]:
-    try:
-        return SYSTEMS[type(system).__name__]
-    except KeyError:
-        raise TypeError(f"{type(system).__name__} is not a tooth system") from None
+#: The built-in tooth systems' names (``--profile``'s own choices), the default first.
+PROFILES = tuple(BUILT_IN)
 
 
-def _function(module: str, name: str) -> Any:
-    return getattr(importlib.import_module(module), name)
+@cache
+def _built_in(name: str) -> ToothSystem:
+    system: ToothSystem = importlib.import_module(BUILT_IN[name]).SYSTEM
+    return system
 
 
-def profile_of(system: object) -> str:
-    """The tooth system's name, one of :data:`PROFILES`."""
-    return _entry(system)[0]
+@cache
+def _entry_points() -> dict[str, Any]:
+    """The registered entry points by name (metadata is scanned once, when first needed)."""
+    from importlib.metadata import entry_points
+
+    return {ep.name: ep for ep in entry_points(group=ENTRY_POINT_GROUP) if ep.name not in BUILT_IN}
 
 
-def period_of(system: ToothSystem, offset_mm: float = 0.0) -> PeriodLike:
+@cache
+def _registered(name: str) -> ToothSystem:
+    system: ToothSystem = _entry_points()[name].load()
+    if getattr(system, "name", None) != name:
+        raise TypeError(f"entry point {name!r} of {ENTRY_POINT_GROUP} names a system called {system.name!r}")
+    return system
+
+
+def declared_options() -> dict[str, tuple[OptionDecl, tuple[str, ...]]]:
+    """The built-in systems' own options by name, each with the systems that take it (an
+    option two systems share, such as role, is declared once)."""
+    out: dict[str, tuple[OptionDecl, tuple[str, ...]]] = {}
+    for name in PROFILES:
+        for decl in _built_in(name).options:
+            first, systems = out.get(decl.name, (decl, ()))
+            out[decl.name] = (first, (*systems, name))
+    return out
+
+
+def names() -> tuple[str, ...]:
+    """Every tooth system's name: the built-in ones, then the registered ones."""
+    return PROFILES + tuple(sorted(_entry_points()))
+
+
+def get(name: str) -> ToothSystem:
+    """The tooth system called ``name``; ValueError naming the known ones for another name."""
+    if name in BUILT_IN:
+        return _built_in(name)
+    if name in _entry_points():
+        return _registered(name)
+    raise ValueError(f"profile {name!r} is not one of {', '.join(names())}")
+
+
+def system_of(spec: object) -> ToothSystem:
+    """The tooth system a spec belongs to (its ``tooth_system``)."""
+    name = getattr(spec, "tooth_system", None)
+    if not isinstance(name, str):
+        raise TypeError(f"{type(spec).__name__} is not a tooth system's spec")
+    return get(name)
+
+
+def profile_of(spec: object) -> str:
+    """The tooth system's name."""
+    return system_of(spec).name
+
+
+def period_of(spec: ToothSpec, offset_mm: float = 0.0) -> PeriodLike:
     """One period of the toothed outline, ``offset_mm`` (half the kerf) into the waste."""
-    _, module, period, _, _ = _entry(system)
-    result: PeriodLike = _function(module, period)(system, offset_mm)
-    return result
+    return system_of(spec).period(spec, offset_mm)
 
 
-def pieces_of(system: ToothSystem, offset_mm: float = 0.0) -> tuple[Any, ...]:
-    """The exact curves of one period (gearsvg.profiles.period.CurvePiece); the involute's
-    flanks are measured by gearsvg.parts.accuracy itself, so none for it."""
-    period = period_of(system, offset_mm)
-    return tuple(getattr(period, "pieces", ()))
+def pieces_of(spec: ToothSpec, offset_mm: float = 0.0) -> tuple[CurvePiece, ...]:
+    """The exact curves of one period (gearsvg.profiles.period.CurvePiece); none for a system
+    without an accuracy measure of this kind."""
+    return system_of(spec).accuracy(spec, offset_mm) or ()
 
 
-def profile_holes(system: ToothSystem, offset_mm: float = 0.0) -> tuple[Contour, ...]:
+def profile_holes(spec: ToothSpec, offset_mm: float = 0.0) -> tuple[Contour, ...]:
     """Holes the tooth system itself needs (a lantern's pin holes), CW, offset into the waste."""
-    _, module, _, holes, _ = _entry(system)
-    if not holes:
-        return ()
-    result: tuple[Contour, ...] = _function(module, holes)(system, offset_mm)
-    return result
+    return system_of(spec).holes(spec, offset_mm)
 
 
-def warnings_of(system: ToothSystem) -> tuple[str, ...]:
+def warnings_of(spec: ToothSpec, driving: bool | None = None) -> tuple[str, ...]:
     """What the tooth system's own rules say about this gear (the involute's are in parts)."""
-    _, module, _, _, warnings = _entry(system)
-    if not warnings:
-        return ()
-    result: tuple[str, ...] = _function(module, warnings)(system)
-    return result
-
-
-def make_system(
-    profile: str,
-    module_mm: float,
-    teeth: int,
-    mate_teeth: int,
-    role: str | None = None,
-    backlash_mm: float | None = None,
-    pin_diameter_mm: float | None = None,
-    tolerance_mm: float | None = None,
-    curves: str = "cubic",
-    addendum_form: str | None = None,
-) -> ToothSystem:
-    """One gear of a cycloidal or lantern pair, designed for its mate of ``mate_teeth``.
-
-    ``role`` None: the gear with fewer teeth than its mate is the pinion (a lantern's pinion
-    is its disc of ``teeth`` pins), else the wheel.  ``addendum_form`` is a cycloidal wheel's
-    ("exact" or "ogive"; None: "exact"); a pinion's addendum is its BS 978-2 profile's.
-    """
-    if role is None:
-        role = "pinion" if teeth < mate_teeth else "wheel"
-    if profile == "cycloidal":
-        from gearsvg.profiles.cycloid import CycloidalSpec
-
-        if pin_diameter_mm is not None:
-            raise ValueError("pin-diameter applies to lantern gears")
-        if addendum_form is not None and role != "wheel":
-            raise ValueError(
-                f"addendum-form applies to a cycloidal wheel: the {teeth}-leaf pinion's addendum is "
-                "its BS 978-2 profile's (A round, B or C ogival)"
-            )
-        return CycloidalSpec(
-            module_mm, teeth, mate_teeth, role, addendum_form, None, backlash_mm, tolerance_mm, curves
-        )
-    if addendum_form is not None:
-        raise ValueError("addendum-form applies to cycloidal gears")
-    if profile == "lantern":
-        from gearsvg.profiles.lantern import LanternDisc, LanternSpec
-
-        if role == "wheel":
-            return LanternSpec(
-                module_mm, teeth, mate_teeth, pin_diameter_mm, None, None, tolerance_mm, curves, backlash_mm
-            )
-        wheel = LanternSpec(
-            module_mm, mate_teeth, teeth, pin_diameter_mm, None, None, tolerance_mm, curves, backlash_mm
-        )
-        return LanternDisc(wheel)
-    raise ValueError(f"profile {profile!r} is not one of {', '.join(PROFILES[1:])}")
+    return system_of(spec).warnings(spec, driving)

@@ -1,0 +1,147 @@
+"""The involute tooth system as the registry holds it: its name, options and contract
+(gearsvg.profiles.system); the geometry is gearsvg.profiles.tooth's, imported when first used.
+
+The involute is the one system whose gears stand alone: its pairs, racks and planetary sets
+(shifts, working pressure angle, line of action) are gearsvg.assembly.mesh's, its accuracy
+report gearsvg.parts.accuracy's and its warnings gearsvg.parts.checks'.
+"""
+
+from __future__ import annotations
+
+from typing import TYPE_CHECKING, Any
+
+from gearsvg.limits import MM_PER_INCH, STANDARD_FILLET
+from gearsvg.profiles.system import COMMON_LABELS, TOOTH_OPTIONS, Mesh, OptionDecl, Value
+
+if TYPE_CHECKING:
+    from gearsvg.geometry import Contour
+    from gearsvg.profiles.involute_spec import InvoluteSpec
+    from gearsvg.profiles.period import CurvePiece
+    from gearsvg.profiles.tooth import ToothPeriod
+
+__all__ = ["SYSTEM", "InvoluteSystem"]
+
+_LABELS = dict(
+    COMMON_LABELS,
+    diametral_pitch="diametral pitch (teeth per inch)",
+    circular_pitch_in="circular pitch (inches)",
+    pressure_angle_deg="pressure angle",
+    shift="profile shift",
+    root="root",
+    base_diameter_mm="base diameter",
+    fillet_radius_mm="fillet radius",
+    form_diameter_mm="involute starts at diameter",
+    tip_land_mm="tip land",
+    rim_diameter_mm="rim diameter",
+    fillet_note="fillet radius is the",
+)
+#: A ring's involute runs from its tip outwards.
+_RING_LABELS = dict(_LABELS, form_diameter_mm="involute ends at diameter")
+
+
+class InvoluteSystem:
+    """Involute spur gears and rings, every tooth option their own (gearsvg.profiles.system's
+    TOOTH_OPTIONS)."""
+
+    name = "involute"
+    summary = "involute"
+    options: tuple[OptionDecl, ...] = ()
+    shared = frozenset(TOOTH_OPTIONS)
+    needs_mate = False
+
+    def spec(
+        self,
+        *,
+        module_mm: float,
+        teeth: int,
+        mate_teeth: int | None = None,
+        backlash_mm: float | None = None,
+        tolerance_mm: float | None = None,
+        curves: str = "cubic",
+        **options: Any,
+    ) -> InvoluteSpec:
+        """The involute teeth; ``options`` are InvoluteSpec's fields (pressure_angle_deg, shift…).
+        ``mate_teeth`` is not needed: an involute gear meshes with any of its module."""
+        from gearsvg.profiles.involute_spec import InvoluteSpec
+
+        return InvoluteSpec(
+            module_mm=module_mm,
+            teeth=teeth,
+            backlash_mm=backlash_mm or 0.0,
+            tolerance_mm=tolerance_mm,
+            curves=curves,
+            **options,
+        )
+
+    def period(self, spec: InvoluteSpec, offset_mm: float = 0.0) -> ToothPeriod:
+        from gearsvg.profiles.tooth import tooth_period
+
+        return tooth_period(spec, offset_mm)
+
+    def holes(self, spec: InvoluteSpec, offset_mm: float = 0.0) -> tuple[Contour, ...]:
+        return ()
+
+    def warnings(self, spec: InvoluteSpec, driving: bool | None = None) -> tuple[str, ...]:
+        """None here: the involute's warnings read the gear's body too (gearsvg.parts.checks)."""
+        return ()
+
+    def dimensions(self, spec: InvoluteSpec) -> dict[str, Value]:
+        from gearsvg.profiles.tooth import form_diameter_mm, root_form, tip_land_mm
+
+        dims: dict[str, Value] = {
+            "kind": "internal (ring)" if spec.internal else "external",
+            "module_mm": spec.module_mm,
+            "diametral_pitch": MM_PER_INCH / spec.module_mm,
+            "circular_pitch_in": spec.circular_pitch_mm / MM_PER_INCH,
+            "teeth": spec.teeth,
+            "pressure_angle_deg": spec.pressure_angle_deg,
+            "shift": spec.shift,
+            "root": root_form(spec),
+            "pitch_diameter_mm": spec.pitch_diameter_mm,
+            "base_diameter_mm": spec.base_diameter_mm,
+            "tip_diameter_mm": spec.tip_diameter_mm,
+            "root_diameter_mm": spec.root_diameter_mm,
+            "circular_pitch_mm": spec.circular_pitch_mm,
+            "tooth_thickness_mm": spec.tooth_thickness_mm,
+            "addendum_mm": spec.addendum_mm,
+            "dedendum_mm": spec.dedendum_mm,
+            "fillet_radius_mm": spec.fillet_radius_mm,
+            "form_diameter_mm": form_diameter_mm(spec),
+            "tip_land_mm": tip_land_mm(spec),
+        }
+        if spec.fillet_reduced:
+            dims["fillet_note"] = f"largest that fits; the standard {STANDARD_FILLET}·m does not"
+        return dims
+
+    def labels(self, spec: InvoluteSpec) -> dict[str, str]:
+        return _RING_LABELS if spec.internal else _LABELS
+
+    def accuracy(self, spec: InvoluteSpec, offset_mm: float = 0.0) -> tuple[CurvePiece, ...] | None:
+        """None: the involute's flanks are measured by gearsvg.parts.accuracy."""
+        return None
+
+    def curve_tolerance_mm(self, spec: InvoluteSpec) -> float:
+        from gearsvg.profiles.tooth import CURVE_TOLERANCE_MM, curve_tolerance_mm
+
+        t = curve_tolerance_mm(spec)
+        return CURVE_TOLERANCE_MM if t is None else t
+
+    def pair(
+        self,
+        *,
+        module_mm: float,
+        teeth: int,
+        mate_teeth: int,
+        backlash_mm: float | None = None,
+        tolerance_mm: float | None = None,
+        curves: str = "cubic",
+        **options: Any,
+    ) -> Mesh:
+        raise ValueError("an involute pair is gearsvg.assembly.pair.build_pair's (shifts, centre distance)")
+
+    def contact_ratio(self, driver: InvoluteSpec, driven: InvoluteSpec) -> float:
+        raise ValueError("an involute pair's contact ratio is gearsvg.assembly.mesh.mesh_report's")
+
+
+#: The involute tooth system.
+SYSTEM = InvoluteSystem()

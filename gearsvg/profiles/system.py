@@ -1,0 +1,226 @@
+"""The tooth-system contract: what a tooth system declares and does, so that nothing outside
+gearsvg.profiles needs to know which one it holds (docs/extending.md explains each member).
+
+A tooth system is an object with the members of :class:`ToothSystem`; its frozen spec (one
+gear's teeth) has those of :class:`ToothSpec`.  gearsvg.profiles.registry maps a name to it.
+Options are plain data (:class:`OptionDecl`), which the command line turns into its options.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import TYPE_CHECKING, Any, NamedTuple, Protocol, runtime_checkable
+
+if TYPE_CHECKING:
+    from gearsvg.geometry import Contour, Segment
+    from gearsvg.profiles.period import CurvePiece
+
+__all__ = [
+    "COMMON_LABELS",
+    "TOOTH_OPTIONS",
+    "Mesh",
+    "OptionDecl",
+    "PeriodLike",
+    "ToothSpec",
+    "ToothSystem",
+    "Value",
+]
+
+#: A dimension: a length or an angle, a count, or a word.
+Value = float | int | str
+
+#: How ``info`` labels the dimensions every tooth system has (a system's :attr:`labels` add
+#: its own).
+COMMON_LABELS = {
+    "kind": "kind",
+    "module_mm": "module",
+    "teeth": "teeth",
+    "mate_teeth": "mate",
+    "pitch_diameter_mm": "pitch diameter",
+    "tip_diameter_mm": "tip diameter",
+    "root_diameter_mm": "root diameter",
+    "circular_pitch_mm": "circular pitch",
+    "tooth_thickness_mm": "tooth thickness (pitch circle)",
+    "addendum_mm": "addendum",
+    "dedendum_mm": "dedendum",
+    "bore_mm": "bore diameter",
+}
+
+#: The involute's tooth options, by keyword, that another system may declare it takes too (its
+#: :attr:`ToothSystem.shared`); a system that does not take one refuses it when given.
+TOOTH_OPTIONS = (
+    "pressure_angle_deg",
+    "fit",
+    "internal",
+    "outer_diameter_mm",
+    "addendum_coef",
+    "dedendum_coef",
+    "fillet_coef",
+    "shift",
+    "mate_shift",
+    "root",
+    "rack_tip_coef",
+    "center_distance_mm",
+    "rack",
+    "rack_height_mm",
+)
+
+
+@dataclass(frozen=True)
+class OptionDecl:
+    """One option of a tooth system, as plain data (the command line makes it a click option,
+    gearsvg.cli.options.Opt, with the same fields)."""
+
+    #: The long name without its dashes ("pin-diameter"): also the key of a batch entry.
+    name: str
+    #: The keyword the spec receives it as; None: the long name's, with "_" for "-".
+    dest: str | None = None
+    #: A number checked against ``gearsvg.limits.LIMITS[limit]``.
+    limit: str | None = None
+    integer: bool = False
+    choices: tuple[str, ...] | None = None
+    default: Any = None
+    show_default: bool = False
+    help: str = ""
+    #: The default as the help says it, where it is not simply ``default``.
+    default_text: str | None = None
+    #: False: the option is the drawing's (how many copies), not the spec's.
+    spec: bool = True
+
+    @property
+    def keyword(self) -> str:
+        return self.dest or self.name.replace("-", "_")
+
+
+class PeriodLike(Protocol):
+    """One pitch of outline (gearsvg.profiles.period.Period has these and more)."""
+
+    @property
+    def segments(self) -> tuple[Segment, ...]: ...
+    @property
+    def pitch_angle(self) -> float: ...
+
+
+@runtime_checkable
+class ToothSpec(Protocol):
+    """What every tooth system's frozen spec gives: its size, how its curves are drawn, and the
+    name of the tooth system it belongs to (a key of gearsvg.profiles.registry)."""
+
+    @property
+    def tooth_system(self) -> str: ...
+    @property
+    def module_mm(self) -> float: ...
+    @property
+    def teeth(self) -> int: ...
+    @property
+    def internal(self) -> bool: ...
+    @property
+    def curves(self) -> str: ...
+    @property
+    def tolerance_mm(self) -> float | None: ...
+    @property
+    def pitch_radius_mm(self) -> float: ...
+    @property
+    def pitch_diameter_mm(self) -> float: ...
+    @property
+    def tip_radius_mm(self) -> float: ...
+    @property
+    def tip_diameter_mm(self) -> float: ...
+    @property
+    def root_radius_mm(self) -> float: ...
+    @property
+    def root_diameter_mm(self) -> float: ...
+    @property
+    def circular_pitch_mm(self) -> float: ...
+
+
+class Mesh(NamedTuple):
+    """A pair of one tooth system as its :meth:`ToothSystem.pair` designs it: the driver (at the
+    origin) and the driven gear, their names, the pair's backlash and centre distance."""
+
+    driver: ToothSpec
+    driven: ToothSpec
+    names: tuple[str, str]
+    backlash_mm: float
+    center_distance_mm: float
+
+
+class ToothSystem(Protocol):
+    """A tooth system: its name and options, how it makes its spec, and what it draws, reports
+    and meshes with (docs/extending.md)."""
+
+    #: Its name, as ``--profile`` takes it.
+    name: str
+    #: One line for ``--profile``'s help.
+    summary: str
+    #: Its own options (:class:`OptionDecl`), beyond the size, teeth, backlash and curves.
+    options: tuple[OptionDecl, ...]
+    #: Which of :data:`TOOTH_OPTIONS` it takes too.
+    shared: frozenset[str]
+    #: True: a gear is designed for its mate's teeth (``--mate`` is needed to draw one), and
+    #: its pairs are made by :meth:`pair` and checked by rotation.  False: a gear stands alone
+    #: (the involute) and its pairs are the involute's (gearsvg.assembly.mesh).
+    needs_mate: bool
+
+    def spec(
+        self,
+        *,
+        module_mm: float,
+        teeth: int,
+        mate_teeth: int | None = None,
+        backlash_mm: float | None = None,
+        tolerance_mm: float | None = None,
+        curves: str = "cubic",
+        **options: Any,
+    ) -> ToothSpec:
+        """One gear's frozen spec from option values (keywords: :class:`OptionDecl.keyword`);
+        ValueError naming the option for a bad one."""
+        ...
+
+    def period(self, spec: Any, offset_mm: float = 0.0) -> PeriodLike:
+        """One period of the toothed outline, ``offset_mm`` (half the kerf) into the waste."""
+        ...
+
+    def holes(self, spec: Any, offset_mm: float = 0.0) -> tuple[Contour, ...]:
+        """Holes the teeth need themselves (a lantern's pin holes), CW, offset into the waste."""
+        ...
+
+    def warnings(self, spec: Any, driving: bool | None = None) -> tuple[str, ...]:
+        """What the system's own rules say about this gear (``driving``: in a pair, whether it
+        drives; None: alone)."""
+        ...
+
+    def dimensions(self, spec: Any) -> dict[str, Value]:
+        """The rows ``info`` prints, keyed by name and unit (labels: :attr:`labels`)."""
+        ...
+
+    def labels(self, spec: Any) -> dict[str, str]:
+        """How ``info`` labels each key of :meth:`dimensions` for this spec."""
+        ...
+
+    def accuracy(self, spec: Any, offset_mm: float = 0.0) -> tuple[CurvePiece, ...] | None:
+        """The exact curves of one period with the segments drawn for them; None: the system
+        has no accuracy measure of this kind (the involute's is gearsvg.parts.accuracy)."""
+        ...
+
+    def curve_tolerance_mm(self, spec: Any) -> float:
+        """The largest deviation its curves are drawn to, as ``accuracy`` reports it."""
+        ...
+
+    def pair(
+        self,
+        *,
+        module_mm: float,
+        teeth: int,
+        mate_teeth: int,
+        backlash_mm: float | None = None,
+        tolerance_mm: float | None = None,
+        curves: str = "cubic",
+        **options: Any,
+    ) -> Mesh:
+        """A pair: the gear of ``teeth`` drives its mate of ``mate_teeth``."""
+        ...
+
+    def contact_ratio(self, driver: Any, driven: Any) -> float:
+        """The pair's contact ratio."""
+        ...
