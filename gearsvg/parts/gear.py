@@ -67,8 +67,7 @@ def label_height_mm(spec: GearSpec) -> float:
 def gear_label(spec: GearSpec) -> str:
     """The label: teeth, module and pressure angle (or the tooth system), in ASCII (every DXF
     reader shows it)."""
-    kind = f"{fmt(spec.involute.pressure_angle_deg, 2)}deg" if spec.profile == "involute" else spec.profile
-    return f"z={spec.teeth} m={fmt(spec.module_mm, 4)} {kind}"
+    return f"z={spec.teeth} m={fmt(spec.module_mm, 4)} {spec.system.label(spec.tooth)}"
 
 
 def gear_marks(

@@ -137,6 +137,9 @@ class CycloidalSystem:
             dims["leaf_thickness_mm"] = s.tooth_thickness_mm
         return dims
 
+    def label(self, spec: CycloidalSpec) -> str:
+        return self.name
+
     def accuracy(self, spec: CycloidalSpec, offset_mm: float = 0.0) -> tuple[CurvePiece, ...]:
         return self.period(spec, offset_mm).pieces
 

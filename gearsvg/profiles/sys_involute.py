@@ -11,6 +11,7 @@ from __future__ import annotations
 from typing import TYPE_CHECKING, Any
 
 from gearsvg.limits import MM_PER_INCH, STANDARD_FILLET
+from gearsvg.numfmt import fmt
 from gearsvg.profiles.system import COMMON_LABELS, TOOTH_OPTIONS, Mesh, OptionDecl, Value
 
 if TYPE_CHECKING:
@@ -115,6 +116,10 @@ class InvoluteSystem:
 
     def labels(self, spec: InvoluteSpec) -> dict[str, str]:
         return _RING_LABELS if spec.internal else _LABELS
+
+    def label(self, spec: InvoluteSpec) -> str:
+        """Its pressure angle: "25deg"."""
+        return f"{fmt(spec.pressure_angle_deg, 2)}deg"
 
     def accuracy(self, spec: InvoluteSpec, offset_mm: float = 0.0) -> tuple[CurvePiece, ...] | None:
         """None: the involute's flanks are measured by gearsvg.parts.accuracy."""

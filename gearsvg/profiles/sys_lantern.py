@@ -143,6 +143,9 @@ class LanternSystem:
             "contact_ratio": s.contact_ratio,
         }
 
+    def label(self, spec: Lantern) -> str:
+        return self.name
+
     def accuracy(self, spec: Lantern, offset_mm: float = 0.0) -> tuple[CurvePiece, ...]:
         return self.period(spec, offset_mm).pieces
 

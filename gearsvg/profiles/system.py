@@ -198,6 +198,10 @@ class ToothSystem(Protocol):
         """How ``info`` labels each key of :meth:`dimensions` for this spec."""
         ...
 
+    def label(self, spec: Any) -> str:
+        """What a gear's label says of its teeth after its teeth and module, in ASCII."""
+        ...
+
     def accuracy(self, spec: Any, offset_mm: float = 0.0) -> tuple[CurvePiece, ...] | None:
         """The exact curves of one period with the segments drawn for them; None: the system
         has no accuracy measure of this kind (the involute's is gearsvg.parts.accuracy)."""

@@ -1,0 +1,181 @@
+"""The tooth-system contract (gearsvg.profiles.system) and its registry
+(gearsvg.profiles.registry): the built-ins, their members, GearSpec's one source of truth, the
+limits they check, and that nothing outside gearsvg.profiles knows a concrete system."""
+
+from __future__ import annotations
+
+import dataclasses
+import re
+from pathlib import Path
+
+import grimp
+import pytest
+
+from gearsvg.limits import LIMITS
+from gearsvg.parts.gear import gear_drawing
+from gearsvg.parts.spec import GearSpec
+from gearsvg.profiles import registry
+from gearsvg.profiles.system import TOOTH_OPTIONS, ToothSpec
+
+ROOT = Path(__file__).resolve().parent.parent
+
+#: One gear of each built-in system, as its system's spec makes it.
+GEARS = {
+    "involute": dict(module_mm=3, teeth=17),
+    "cycloidal-wheel": dict(module_mm=1, teeth=60, mate_teeth=8),
+    "cycloidal-pinion": dict(module_mm=1, teeth=8, mate_teeth=60),
+    "lantern-wheel": dict(module_mm=2, teeth=30, mate_teeth=8),
+    "lantern-disc": dict(module_mm=2, teeth=8, mate_teeth=30),
+}
+
+
+def made(case: str) -> ToothSpec:
+    return registry.get(case.split("-")[0]).spec(**GEARS[case])  # type: ignore[arg-type]
+
+
+def test_the_registry_lists_the_built_ins_first() -> None:
+    assert registry.PROFILES == ("involute", "cycloidal", "lantern")
+    assert registry.names()[:3] == registry.PROFILES
+
+
+def test_an_unknown_name_is_refused_naming_the_known_ones() -> None:
+    with pytest.raises(ValueError, match=r"profile 'helical' is not one of involute, cycloidal, lantern"):
+        registry.get("helical")
+
+
+@pytest.mark.parametrize("case", list(GEARS), ids=list(GEARS))
+def test_each_built_in_keeps_the_contract(case: str) -> None:
+    spec = made(case)
+    system = registry.system_of(spec)
+    assert system is registry.get(system.name)
+    assert isinstance(spec, ToothSpec)
+    assert system.summary.startswith(system.name)
+    assert set(system.shared) <= set(TOOTH_OPTIONS)
+    period = system.period(spec)
+    assert period.segments and period.pitch_angle == pytest.approx(2 * 3.141592653589793 / spec.teeth)
+    dims = system.dimensions(spec)
+    labels = system.labels(spec)
+    assert set(dims) <= set(labels), set(dims) - set(labels)
+    assert isinstance(system.warnings(spec), tuple)
+    assert isinstance(system.label(spec), str) and system.label(spec).isascii()
+    assert system.curve_tolerance_mm(spec) > 0.0
+    pieces = system.accuracy(spec)
+    assert pieces is None or all(p.segments for p in pieces)
+    # The same spec draws through the one path every gear takes.
+    drawing = gear_drawing(GearSpec.of(spec))
+    assert len(drawing.contours) == 1 + len(system.holes(spec))
+
+
+@pytest.mark.parametrize("name", ["cycloidal", "lantern"], ids=["cycloidal", "lantern"])
+def test_a_system_designed_for_its_mate_pairs(name: str) -> None:
+    system = registry.get(name)
+    assert system.needs_mate
+    mesh = system.pair(module_mm=1.0, teeth=60, mate_teeth=8)
+    assert mesh.center_distance_mm == pytest.approx(34.0)
+    assert registry.system_of(mesh.driven) is system
+    assert 0.0 < system.contact_ratio(mesh.driver, mesh.driven) < 3.0
+
+
+def test_an_option_declared_by_two_systems_is_one_option() -> None:
+    declared = registry.declared_options()
+    assert declared["role"][1] == ("cycloidal", "lantern")
+    assert declared["addendum-form"][1] == ("cycloidal",)
+    assert declared["plates"][0].spec is False
+
+
+def test_gearspec_of_refuses_another_systems_options() -> None:
+    wheel = made("cycloidal-wheel")
+    with pytest.raises(ValueError) as e:
+        GearSpec.of(wheel, pressure_angle_deg=14.5, shift=0.7)
+    assert str(e.value) == (
+        "pressure_angle_deg, shift are not of a cycloidal gear's body, which takes bore_mm, "
+        "outer_diameter_mm, hub: give the teeth's own values to their spec"
+    )
+
+
+def test_gearspec_holds_each_value_once() -> None:
+    names = [f.name for f in dataclasses.fields(GearSpec)]
+    assert names == ["tooth", "bore_mm", "outer_diameter_mm", "hub"]
+
+
+def test_replace_changes_what_is_drawn() -> None:
+    spec = GearSpec(module_mm=3, teeth=17, bore_mm=8)
+    shifted = dataclasses.replace(spec, shift=0.3)
+    assert shifted.involute.shift == 0.3 and shifted.bore_mm == 8
+    assert shifted.tip_radius_mm == pytest.approx(spec.tip_radius_mm + 0.9)
+    assert spec.with_tooth(shift=0.3) == shifted
+
+
+def test_replace_refuses_a_field_the_teeth_have_not() -> None:
+    spec = GearSpec.of(made("cycloidal-wheel"))
+    with pytest.raises(ValueError, match=r"^shift: not all are fields of a cycloidal gear's teeth"):
+        dataclasses.replace(spec, shift=0.3)
+
+
+def test_the_involute_reads_are_refused_for_another_system() -> None:
+    with pytest.raises(TypeError, match="a lantern gear has no involute teeth"):
+        _ = GearSpec.of(made("lantern-wheel")).involute
+
+
+@pytest.mark.parametrize(
+    ("case", "changes", "message"),
+    [
+        (
+            "lantern-wheel",
+            {"mate_teeth": int(LIMITS["pins"].high) + 1, "role": "wheel"},
+            "pins 1001 is outside the allowed range 3 to 1000",
+        ),
+        ("lantern-wheel", {"mate_teeth": 2}, "pins 2 is outside the allowed range 3 to 1000"),
+        ("cycloidal-wheel", {"mate_teeth": 2}, "mate-teeth 2 is outside the allowed range 3 to 20000"),
+    ],
+    ids=["pins-high", "pins-low", "cycloid-mate-low"],
+)
+def test_counts_are_checked_against_their_limits(case: str, changes: dict[str, object], message: str) -> None:
+    with pytest.raises(ValueError, match=re.escape(message)):
+        registry.get(case.split("-")[0]).spec(**{**GEARS[case], **changes})  # type: ignore[arg-type]
+
+
+def test_shift_checks_its_own_limit_key() -> None:
+    from gearsvg.cli.types import Opt, Shift
+
+    assert Opt("x", limit="rack-tip-radius", auto=True).param_type().key == "rack-tip-radius"
+    with pytest.raises(Exception, match=r"0\.7 is out of range \(allowed: 0 to 0\.6 × module\)"):
+        Shift("rack-tip-radius").convert("0.7", None, None)
+
+
+#: The concrete systems that only gearsvg.profiles may import.
+CONCRETE = (
+    "gearsvg.profiles.cycloid",
+    "gearsvg.profiles.lantern",
+    "gearsvg.profiles.bs978",
+    "gearsvg.profiles.epicycloid",
+    "gearsvg.profiles.sys_cycloidal",
+    "gearsvg.profiles.sys_lantern",
+    "gearsvg.profiles.sys_involute",
+)
+OUTSIDE = ("gearsvg.parts", "gearsvg.assembly", "gearsvg.cli", "gearsvg.writers")
+
+
+def test_only_profiles_imports_the_concrete_systems() -> None:
+    graph = grimp.build_graph("gearsvg", include_external_packages=False)
+    direct = [
+        (a, b)
+        for a in sorted(graph.modules)
+        if a.startswith(OUTSIDE)
+        for b in graph.find_modules_directly_imported_by(a)
+        if b in CONCRETE
+    ]
+    assert direct == []
+
+
+def test_no_code_outside_profiles_names_a_concrete_system() -> None:
+    classes = r"isinstance\([^)]*(CycloidalSpec|LanternSpec|LanternDisc|InvoluteSpec)"
+    names = r"""(==|!=)\s*["'](involute|cycloidal|lantern)["']"""
+    found = [
+        f"{path.relative_to(ROOT)}:{n}: {line.strip()}"
+        for package in ("parts", "assembly", "cli", "writers")
+        for path in sorted((ROOT / "gearsvg" / package).glob("*.py"))
+        for n, line in enumerate(path.read_text(encoding="utf-8").splitlines(), 1)
+        if re.search(classes, line) or re.search(names, line)
+    ]
+    assert found == []
