@@ -1,0 +1,95 @@
+"""The extension point: the example package in docs/examples/gearsvg-straight, installed into a
+fresh environment, registers its tooth system through the entry-point group
+gearsvg.tooth_systems, and ``gear``, ``info`` and ``batch`` draw with it."""
+
+from __future__ import annotations
+
+import re
+import subprocess
+import sys
+import sysconfig
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parent.parent
+
+# One environment for the module: its tests stay on one worker.
+pytestmark = pytest.mark.xdist_group("extending")
+EXAMPLE = ROOT / "docs" / "examples" / "gearsvg-straight"
+
+
+@pytest.fixture(scope="module")
+def python(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    """A fresh environment with the example installed from its own pyproject.toml; gearsvg and
+    its dependencies are this environment's, seen through a .pth file (nothing else of this
+    environment is installed there)."""
+    env = tmp_path_factory.mktemp("env") / "venv"
+    subprocess.run([sys.executable, "-m", "venv", str(env)], check=True)
+    exe = env / ("Scripts/python.exe" if sys.platform == "win32" else "bin/python")
+    subprocess.run(
+        [str(exe), "-m", "pip", "install", "-q", "--no-deps", "--disable-pip-version-check", str(EXAMPLE)],
+        check=True,
+        capture_output=True,
+    )
+    site = subprocess.run(
+        [str(exe), "-c", "import sysconfig; print(sysconfig.get_paths()['purelib'])"],
+        check=True,
+        capture_output=True,
+        text=True,
+    ).stdout.strip()
+    ours = sysconfig.get_paths()["purelib"]
+    (Path(site) / "_gearsvg_here.pth").write_text(
+        f"import site; site.addsitedir({ours!r}); site.addsitedir({str(ROOT)!r})\n", encoding="utf-8"
+    )
+    return exe
+
+
+def gearsvg(python: Path, cwd: Path, *args: str) -> subprocess.CompletedProcess[str]:
+    return subprocess.run([str(python), "-m", "gearsvg", *args], cwd=cwd, capture_output=True, text=True)
+
+
+def outline(svg: str) -> str:
+    paths = re.findall(r'<path d="([^"]+)"', svg)
+    assert len(paths) == 1, paths
+    return paths[0]
+
+
+@pytest.mark.slow(15)
+def test_gear_draws_with_a_registered_system(python: Path, tmp_path: Path) -> None:
+    done = gearsvg(python, tmp_path, "gear", "--profile", "straight", "-m", "2", "-z", "20", "-o", "s.svg")
+    assert done.returncode == 0, done.stderr
+    assert "straight flanks are not conjugate" in done.stderr
+    d = outline((tmp_path / "s.svg").read_text(encoding="utf-8"))
+    # Two straight flanks a tooth, closed where it started.
+    assert d.count(" L ") == 2 * 20
+    start = re.match(r"M ([-\d.]+) ([-\d.]+) ", d)
+    assert start is not None and d.endswith(f" {start.group(1)} {start.group(2)} Z")
+
+
+@pytest.mark.slow(10)
+def test_info_reports_a_registered_system(python: Path, tmp_path: Path) -> None:
+    done = gearsvg(python, tmp_path, "info", "--profile", "straight", "-m", "2", "-z", "20", "-a", "25")
+    assert done.returncode == 0, done.stderr
+    assert "kind                            straight-sided" in done.stdout
+    assert "flank angle                     25°" in done.stdout
+
+
+@pytest.mark.slow(10)
+def test_batch_draws_with_a_registered_system(python: Path, tmp_path: Path) -> None:
+    (tmp_path / "parts.toml").write_text(
+        '[[gear]]\noutput = "a.svg"\nprofile = "straight"\nmodule = 1\nteeth = 12\n'
+        '[[gear]]\noutput = "b.svg"\nmodule = 1\nteeth = 12\n',
+        encoding="utf-8",
+    )
+    done = gearsvg(python, tmp_path, "batch", "parts.toml")
+    assert done.returncode == 0, done.stderr
+    assert outline((tmp_path / "a.svg").read_text(encoding="utf-8")).count(" L ") == 2 * 12
+    assert " C " in outline((tmp_path / "b.svg").read_text(encoding="utf-8"))  # the involute's cubics
+
+
+@pytest.mark.slow(10)
+def test_an_unknown_system_is_refused_naming_the_registered_ones(python: Path, tmp_path: Path) -> None:
+    done = gearsvg(python, tmp_path, "gear", "--profile", "strait", "-m", "2", "-z", "20")
+    assert done.returncode == 2
+    assert "'strait' is not one of 'involute', 'cycloidal', 'lantern', 'straight'." in done.stderr
