@@ -76,6 +76,12 @@ def test_a_system_designed_for_its_mate_pairs(name: str) -> None:
     assert 0.0 < system.contact_ratio(mesh.driver, mesh.driven) < 3.0
 
 
+def test_the_command_line_knows_every_tooth_option() -> None:
+    from gearsvg.cli.profile import INVOLUTE_ONLY
+
+    assert tuple(INVOLUTE_ONLY) == TOOTH_OPTIONS
+
+
 def test_an_option_declared_by_two_systems_is_one_option() -> None:
     declared = registry.declared_options()
     assert declared["role"][1] == ("cycloidal", "lantern")

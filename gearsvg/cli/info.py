@@ -128,7 +128,10 @@ def info(as_json: bool, mate: int | None, backlash_by: str, units: str, **kw: An
             warn(warnings)
         return
     from gearsvg.assembly.mesh import mesh_report
+    from gearsvg.cli.profile import mate_systems, the_involute
 
+    if not the_involute(system):
+        raise click.UsageError(f"--mate applies to involute gears and --profile {mate_systems()}")
     kw.update(mate=mate, backlash_by=backlash_by, mate_bore_mm=None)
     if kw.pop("bore_mm") is not None:
         raise click.UsageError("--bore is not used by info --mate")

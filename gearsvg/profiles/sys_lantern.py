@@ -169,7 +169,10 @@ class LanternSystem:
         )
         driver = self.spec(teeth=teeth, mate_teeth=mate_teeth, role="wheel", **common)
         driven = self.spec(teeth=mate_teeth, mate_teeth=teeth, role="pinion", **common)
-        jt = driver.wheel.backlash_value_mm if hasattr(driver, "wheel") else driver.backlash_value_mm
+        from gearsvg.profiles.lantern import LanternSpec
+
+        assert isinstance(driver, LanternSpec)  # role "wheel"
+        jt = driver.backlash_value_mm
         return Mesh(driver, driven, ("wheel", "lantern"), jt, driver.pitch_radius_mm + driven.pitch_radius_mm)
 
     def contact_ratio(self, driver: Lantern, driven: Lantern) -> float:
