@@ -15,6 +15,8 @@ from pathlib import Path
 
 import pytest
 
+from gearsvg.limits import MM_PER_INCH
+
 from .consumer_io import (
     Png,
     Point,
@@ -37,10 +39,10 @@ SVG_NS = "{http://www.w3.org/2000/svg}"
 INKSCAPE_NS = "{http://www.inkscape.org/namespaces/inkscape}"
 
 
-PX_PER_MM = 96 / 25.4
+PX_PER_MM = 96 / MM_PER_INCH
 
 
-PT_PER_MM = 72 / 25.4
+PT_PER_MM = 72 / MM_PER_INCH
 
 
 #: Pixels per unit of an SVG length at 96 dpi.

@@ -6,9 +6,7 @@ import math
 
 import pytest
 
-from gearsvg.geometry import Arc, Contour, Drawing, Line, Vec
-
-ORIGIN = Vec(0.0, 0.0)
+from gearsvg.geometry import ORIGIN, Arc, Contour, Drawing, Line, Vec
 
 
 def test_bounds_include_arc_extremes() -> None:

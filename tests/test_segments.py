@@ -6,9 +6,7 @@ import math
 
 import pytest
 
-from gearsvg.geometry import Arc, Cubic, Line, Vec, mirror_x, rotate, translate
-
-ORIGIN = Vec(0.0, 0.0)
+from gearsvg.geometry import ORIGIN, Arc, Cubic, Line, Vec, mirror_x, rotate, translate
 
 
 def test_arc_between_picks_the_asked_direction() -> None:

@@ -25,3 +25,29 @@ def test_vectors_are_values() -> None:
     p = Vec(1.0, 2.0)
     assert p + Vec(1.0, 1.0) == Vec(2.0, 3.0) and p == Vec(1.0, 2.0)
     assert p * 2.0 == Vec(2.0, 4.0)
+
+
+@pytest.mark.parametrize(
+    "add",
+    [
+        lambda v: (1.0, 2.0) + v,  # noqa: RUF005 (the concatenation is what is refused)
+        lambda v: v + (1.0, 2.0),  # noqa: RUF005
+        lambda v: [1.0, 2.0] + v,  # noqa: RUF005
+        lambda v: (1.0, 2.0) - v,
+        lambda v: v - (1.0, 2.0),
+        lambda v: sum([v]),
+    ],
+    ids=["tuple+vec", "vec+tuple", "list+vec", "tuple-vec", "vec-tuple", "sum-from-0"],
+)
+def test_a_plain_tuple_is_not_added_to_a_vec(add) -> None:  # type: ignore[no-untyped-def]
+    """Vec is a tuple, but + and − with a plain tuple (either order) refuse, rather than
+    concatenate into a 4-tuple."""
+    with pytest.raises(TypeError):
+        add(Vec(3.0, 4.0))
+
+
+def test_vec_arithmetic_stays_vec() -> None:
+    p = Vec(3.0, 4.0)
+    for q in (p + Vec(1.0, 2.0), p - Vec(1.0, 2.0), p * 2.0, 2.0 * p, -p):
+        assert type(q) is Vec
+    assert sum([p, Vec(1.0, 2.0)], Vec(0.0, 0.0)) == Vec(4.0, 6.0)

@@ -14,7 +14,7 @@ gearsvg.parts.drive puts it: pin 0 on +x in the disc's first valley.
 
 from __future__ import annotations
 
-from gearsvg.geometry import Motion, Part, Vec
+from gearsvg.geometry import ORIGIN, Motion, Part, Vec
 from gearsvg.parts.drive import DriveSpec, disc_part, output_part, ring_part
 
 __all__ = ["DRIVE_PARTS", "LAYOUT_GAP_MM", "drive_motion", "drive_selection"]
@@ -24,8 +24,6 @@ DRIVE_PARTS = ("all", "disc", "ring", "output")
 
 #: The gap (mm) between parts laid out apart.
 LAYOUT_GAP_MM = 5.0
-
-ORIGIN = Vec(0.0, 0.0)
 
 
 def _parts(spec: DriveSpec, which: str, kerf_mm: float, marks: bool) -> list[tuple[Part, float]]:

@@ -13,7 +13,7 @@ from dataclasses import dataclass
 
 from gearsvg.assembly.mesh import DEFAULT_BACKLASH_PER_MODULE, PairSpec, make_pair
 from gearsvg.assembly.placed import Placed, motion_of, placed_part
-from gearsvg.geometry import Drawing, MarkLine, Motion, Part, Vec, polar
+from gearsvg.geometry import ORIGIN, Drawing, MarkLine, Motion, Part, polar
 from gearsvg.limits import LIMITS
 from gearsvg.numfmt import fmt_mm
 from gearsvg.parts.spec import GearSpec, GeometryError
@@ -117,12 +117,12 @@ def planetary_placement(ps: PlanetarySpec) -> list[Placed]:
     zs, zp, zr = ps.sun.teeth, ps.planet.teeth, ps.ring.teeth
     a = ps.carrier_radius_mm
     phi0 = math.pi - math.pi / zp
-    out = [Placed("sun", ps.sun, Vec(0.0, 0.0), 0.0, PLANETARY_WORDS["sun"])]
+    out = [Placed("sun", ps.sun, ORIGIN, 0.0, PLANETARY_WORDS["sun"])]
     for k in range(ps.planets):
         psi = 2.0 * math.pi * k / ps.planets
         turn = phi0 + psi * (1.0 + zs / zp)
         out.append(Placed(f"planet{k}", ps.planet, polar(a, psi), turn, PLANETARY_WORDS["planet"]))
-    out.append(Placed("ring", ps.ring, Vec(0.0, 0.0), phi0 * zp / zr, PLANETARY_WORDS["ring"]))
+    out.append(Placed("ring", ps.ring, ORIGIN, phi0 * zp / zr, PLANETARY_WORDS["ring"]))
     return out
 
 
@@ -163,7 +163,7 @@ def planetary_motion(ps: PlanetarySpec, rpm: float, marks: bool = False) -> tupl
     return (
         still,
         motion_of(sun, 1.0 / w_s, marks),
-        Motion("carrier", (), Vec(0.0, 0.0), 1.0 / w_c, planets),
+        Motion("carrier", (), ORIGIN, 1.0 / w_c, planets),
     )
 
 

@@ -19,7 +19,7 @@ from gearsvg.assembly.mesh import (
 )
 from gearsvg.assembly.placed import Placed, placed_part
 from gearsvg.errors import GeometryError
-from gearsvg.geometry import Part, Vec
+from gearsvg.geometry import ORIGIN, Part
 from gearsvg.numfmt import fmt_mm
 from gearsvg.parts.checks import gear_warnings
 from gearsvg.parts.gear import judged_as_drawn_by_default, toothed_contour
@@ -89,7 +89,7 @@ def rack_offset_mm(pair: RackPairSpec) -> float:
 
 def rack_pair_parts(pair: RackPairSpec, kerf_mm: float = 0.0, marks: bool = False) -> list[Part]:
     """The pinion (a tooth pointing down, at the origin) and the rack below it, in mesh."""
-    pin = Placed("pinion", pair.pinion, Vec(0.0, 0.0), -math.pi / 2.0)
+    pin = Placed("pinion", pair.pinion, ORIGIN, -math.pi / 2.0)
     gear = placed_part(pin, kerf_mm, marks)
     try:
         rack = rack_part(pair.rack, kerf_mm, marks).translated(rack_offset_mm(pair), -pair.line_mm)

@@ -11,10 +11,11 @@ vertices once and readers see an exactly closed outline.
 from gearsvg.geometry.contours import STITCH_TOLERANCE, Contour
 from gearsvg.geometry.drawings import Drawing, Mark, MarkCircle, MarkLine, MarkText, Motion, Part, cross
 from gearsvg.geometry.patterns import Pattern
-from gearsvg.geometry.segments import Arc, Cubic, Line, Segment, mirror_x, rotate, translate
-from gearsvg.geometry.vectors import PointMap, Vec, polar, rotation
+from gearsvg.geometry.segments import Arc, Cubic, Line, Segment, mirror_x, rotate, short_arc, translate
+from gearsvg.geometry.vectors import ORIGIN, PointMap, Vec, polar, rotation
 
 __all__ = [
+    "ORIGIN",
     "STITCH_TOLERANCE",
     "Arc",
     "Contour",
@@ -36,5 +37,6 @@ __all__ = [
     "polar",
     "rotate",
     "rotation",
+    "short_arc",
     "translate",
 ]

@@ -160,6 +160,12 @@ def mirror_x(seg: Segment) -> Segment:
     return seg.mapped(lambda p: Vec(p.x, -p.y), flips=True)
 
 
+def short_arc(start: Vec, end: Vec, centre: Vec, radius: float) -> Arc:
+    """The arc about ``centre`` from ``start`` to ``end`` that turns less than half a circle."""
+    turn = (start - centre).cross(end - centre)
+    return Arc.between(start, end, centre, radius, ccw=turn > 0.0)
+
+
 def translate(seg: Segment, dx: float, dy: float) -> Segment:
     """``seg`` moved by (dx, dy)."""
     return seg.mapped(lambda p: Vec(p.x + dx, p.y + dy))

@@ -17,10 +17,20 @@ class Vec(NamedTuple):
     y: float
 
     def __add__(self, other: Vec) -> Vec:  # type: ignore[override]
-        return Vec(self.x + other.x, self.y + other.y)
+        try:
+            return Vec(self.x + other.x, self.y + other.y)
+        except AttributeError:
+            return NotImplemented  # a plain tuple: TypeError, not a 4-tuple
+
+    def __radd__(self, other: object) -> Vec:
+        # tuple + Vec would otherwise fall back to tuple concatenation and give a 4-tuple.
+        raise TypeError(f"cannot add a Vec to {type(other).__name__}: make it a Vec first")
 
     def __sub__(self, other: Vec) -> Vec:
-        return Vec(self.x - other.x, self.y - other.y)
+        try:
+            return Vec(self.x - other.x, self.y - other.y)
+        except AttributeError:
+            return NotImplemented
 
     def __mul__(self, k: float) -> Vec:  # type: ignore[override]
         return Vec(self.x * k, self.y * k)
@@ -47,6 +57,9 @@ class Vec(NamedTuple):
         n = math.hypot(self.x, self.y)
         return Vec(self.x / n, self.y / n)
 
+
+#: The origin: every gear and tooth period is centred on it.
+ORIGIN = Vec(0.0, 0.0)
 
 PointMap = Callable[[Vec], Vec]
 

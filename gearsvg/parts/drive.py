@@ -47,7 +47,7 @@ import math
 from dataclasses import dataclass
 
 from gearsvg.errors import GeometryError
-from gearsvg.geometry import Contour, Mark, MarkCircle, Part, Vec, cross, polar, rotation
+from gearsvg.geometry import ORIGIN, Contour, Mark, MarkCircle, Part, Vec, cross, polar, rotation
 from gearsvg.limits import check_range
 from gearsvg.numfmt import fmt, fmt_mm
 from gearsvg.parts.gear import circle_contour
@@ -71,8 +71,6 @@ __all__ = [
     "ring_label",
     "ring_part",
 ]
-
-ORIGIN = Vec(0.0, 0.0)
 
 #: The disc's bore for the eccentric bearing: a 608 bearing's outer diameter.
 DEFAULT_BORE_MM = 22.0

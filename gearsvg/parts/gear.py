@@ -10,6 +10,7 @@ import math
 from dataclasses import replace
 
 from gearsvg.geometry import (
+    ORIGIN,
     Arc,
     Contour,
     Drawing,
@@ -27,8 +28,6 @@ from gearsvg.parts.spec import GearSpec
 from gearsvg.profiles.registry import period_of, profile_holes
 
 __all__ = ["circle_contour", "gear_copies", "gear_drawing", "gear_marks", "gear_part", "toothed_contour"]
-
-ORIGIN = Vec(0.0, 0.0)
 
 
 def circle_contour(radius: float, center: Vec = ORIGIN, ccw: bool = True) -> Contour:

@@ -17,12 +17,10 @@ from dataclasses import dataclass
 from typing import NamedTuple
 
 from gearsvg.errors import GeometryError
-from gearsvg.geometry import Arc, Contour, Line, Segment, Vec, polar
+from gearsvg.geometry import ORIGIN, Arc, Contour, Line, Segment, Vec, polar
 from gearsvg.numfmt import fmt_mm
 
 __all__ = ["DIN6885", "HubSpec", "Keyway", "din6885_keyway", "hub_contours"]
-
-ORIGIN = Vec(0.0, 0.0)
 
 #: DIN 6885-1 parallel keys: (largest bore d in mm, key width b, key height h, hub keyway
 #: depth t2).  A bore above the previous row's d, up to this row's d, takes this key; the

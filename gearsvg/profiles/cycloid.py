@@ -87,7 +87,7 @@ from dataclasses import dataclass, field
 from functools import lru_cache
 
 from gearsvg.errors import GeometryError
-from gearsvg.geometry import Arc, Line, Segment, Vec, polar
+from gearsvg.geometry import Arc, Line, Segment, Vec, polar, short_arc
 from gearsvg.geometry.fitting import fit_exact
 from gearsvg.limits import check_range
 from gearsvg.numfmt import ROUNDING_SHARE, fmt_mm
@@ -101,6 +101,7 @@ from gearsvg.profiles.bs978 import (
     pointed_addendum_factor,
     standard_profile,
 )
+from gearsvg.profiles.curves import check_curve_form, check_float_tolerance, check_segment_budget
 from gearsvg.profiles.epicycloid import (
     DEGENERATE_FRACTION,
     TOLERANCE_PER_MODULE,
@@ -111,9 +112,7 @@ from gearsvg.profiles.epicycloid import (
     estimate_chords,
     pointed_parameter,
     radius_parameter,
-    short_arc,
 )
-from gearsvg.profiles.involute_spec import CURVE_FORMS, check_float_tolerance, check_segment_budget
 from gearsvg.profiles.period import CurvePiece, Diameters, Period
 from gearsvg.profiles.tooth import CURVE_TOLERANCE_MM
 
@@ -147,11 +146,8 @@ __all__ = [
     "pointed_parameter",
     "radius_parameter",
     "recess_contact_ratio",
-    "short_arc",
     "standard_profile",
 ]
-
-ORIGIN = Vec(0.0, 0.0)
 
 #: Gear roles: the wheel drives, the pinion (of "leaves") is driven.
 ROLES = ("wheel", "pinion")
@@ -238,8 +234,7 @@ class CycloidalSpec(Diameters):
                 raise ValueError(f"pinion profile {self.pinion_profile!r} is for a pinion, not a wheel")
             if self.pinion_profile not in ("A", "B", "C"):
                 raise ValueError(f"pinion profile {self.pinion_profile!r} is not one of A, B, C")
-        if self.curves not in CURVE_FORMS:
-            raise ValueError(f"curves {self.curves!r} is not one of {', '.join(CURVE_FORMS)}")
+        check_curve_form(self.curves)
         if self.backlash_mm is not None:
             check_range("backlash", self.backlash_mm)
         if self.tolerance_mm is not None:

@@ -102,10 +102,10 @@ from gearsvg.geometry import Segment, Vec, rotation
 from gearsvg.geometry.fitting import fit_exact
 from gearsvg.limits import check_range
 from gearsvg.numfmt import fmt_mm, rounding_bound_mm, tolerance_decimals
+from gearsvg.profiles.curves import check_curve_form
 from gearsvg.profiles.period import CurvePiece, Period
 
 __all__ = [
-    "DISC_CURVES",
     "DISC_TOLERANCE_PER_MM",
     "DiscOutline",
     "DiscReport",
@@ -124,9 +124,6 @@ __all__ = [
 
 #: The disc's default tolerance: 0.05 µm per mm of pin circle (3 µm on a 60 mm pin circle).
 DISC_TOLERANCE_PER_MM = 5e-5
-
-#: How curves are drawn: cubic Béziers, circular arcs (biarcs) or straight chords.
-DISC_CURVES = ("cubic", "arc", "line")
 
 #: The kind of fitted piece (gearsvg.geometry.fitting.fit_exact) for each form of curve.
 FIT_KIND = {"cubic": "minimax", "arc": "arc", "line": "line"}
@@ -333,8 +330,7 @@ class DiscSpec:
         check_range("clearance", self.clearance_mm)
         if self.tolerance_mm is not None:
             check_range("tolerance", self.tolerance_mm)
-        if self.curves not in DISC_CURVES:
-            raise ValueError(f"curves {self.curves!r} is not one of {', '.join(DISC_CURVES)}")
+        check_curve_form(self.curves)
         for refusal in (loop_refusal, pin_spacing_refusal, offset_refusal):  # in this order
             why = refusal(self)
             if why is not None:

@@ -9,7 +9,7 @@ from __future__ import annotations
 import math
 from typing import NamedTuple
 
-from gearsvg.geometry import Arc, Segment, Vec, mirror_x, rotation
+from gearsvg.geometry import ORIGIN, Arc, Segment, Vec, mirror_x, rotation
 
 __all__ = [
     "BISECTIONS",
@@ -22,10 +22,7 @@ __all__ = [
     "estimate_chords",
     "pointed_parameter",
     "radius_parameter",
-    "short_arc",
 ]
-
-ORIGIN = Vec(0.0, 0.0)
 
 TOLERANCE_PER_MODULE = 5e-5
 
@@ -232,12 +229,6 @@ def estimate_chords(curve: Epicycloid, t0: float, t1: float, tolerance: float, s
         w = max(curve.speed(t) + curve.offset * rate, 0.0)
         total += math.sqrt(rate * w / (8.0 * tolerance)) * h
     return total + 1.0
-
-
-def short_arc(start: Vec, end: Vec, centre: Vec, radius: float) -> Arc:
-    """The arc about ``centre`` from ``start`` to ``end`` that turns less than half a circle."""
-    turn = (start - centre).cross(end - centre)
-    return Arc.between(start, end, centre, radius, ccw=turn > 0.0)
 
 
 def assemble(

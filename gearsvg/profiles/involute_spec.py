@@ -19,54 +19,12 @@ from gearsvg.errors import GeometryError
 from gearsvg.limits import EXTERNAL_PROPORTIONS, INTERNAL_PROPORTIONS, ISO53_RACK_TIP, check_range
 from gearsvg.numfmt import fmt_mm
 from gearsvg.profiles import fillet
+from gearsvg.profiles.curves import check_curve_form, check_float_tolerance, check_segment_budget
 from gearsvg.profiles.involute import FITS, inv
 from gearsvg.profiles.period import Diameters
 from gearsvg.profiles.rackcut import largest_rack_tip
 
 __all__ = ["EXTERNAL_PROPORTIONS", "INTERNAL_PROPORTIONS", "InvoluteSpec"]
-
-
-#: How curves are drawn: cubic Béziers (SVG, DXF splines), circular arcs (biarcs, DXF
-#: polylines with bulges) or straight chords (DXF polylines of lines).
-CURVE_FORMS = ("cubic", "arc", "line")
-
-#: Most segments one toothed outline may need for its tolerance: about 200 MB of segments,
-#: a few hundred MB of file; beyond it the tool refuses rather than run for minutes.
-MAX_SEGMENTS = 2_000_000
-
-#: Smallest tolerance relative to the base radius: float coordinates carry about 16 digits,
-#: and the fits' error is measured to about 1e-15 of the radius.
-MIN_RELATIVE_TOLERANCE = 1e-12
-
-#: Pieces of a cover against the chords that would draw the same curve within the same
-#: tolerance: biarcs about their count to the power 2/3, cubics to the power 1/3 (their
-#: errors grow as L³ and L⁶ against the chords' L²).
-PIECES_PER_CHORDS = {"line": 1.0, "arc": 2.0 / 3.0, "cubic": 1.0 / 3.0}
-
-
-def check_float_tolerance(tolerance_mm: float, radius_mm: float, circle: str) -> None:
-    """Refuse a tolerance under MIN_RELATIVE_TOLERANCE of the radius of ``circle`` ("base",
-    "tip"): floats cannot draw it."""
-    if tolerance_mm < MIN_RELATIVE_TOLERANCE * radius_mm:
-        raise ValueError(
-            f"tolerance {fmt_mm(tolerance_mm)} mm is finer than floats can draw a {circle} circle of "
-            f"{fmt_mm(2 * radius_mm)} mm diameter: at least {fmt_mm(MIN_RELATIVE_TOLERANCE * radius_mm)} mm"
-        )
-
-
-def check_segment_budget(
-    tolerance_mm: float, chords: float, curves: str, teeth: int, fitted: float, others: float
-) -> None:
-    """Refuse an outline of more than MAX_SEGMENTS segments: per tooth, ``fitted`` curves each
-    drawn with chords^PIECES_PER_CHORDS[curves] pieces (``chords`` the chords one would need),
-    and ``others`` exact segments."""
-    total = teeth * (fitted * chords ** PIECES_PER_CHORDS[curves] + others)
-    if total > MAX_SEGMENTS:
-        raise ValueError(
-            f"tolerance {fmt_mm(tolerance_mm)} mm needs about {fmt_mm(round(total))} segments for {teeth} "
-            f"teeth drawn as {curves}s, more than the {fmt_mm(MAX_SEGMENTS)} allowed; "
-            "raise tolerance"
-        )
 
 
 #: Root forms accepted by ``--root``.
@@ -108,7 +66,7 @@ class InvoluteSpec(Diameters):
     #: Largest deviation (mm) of each drawn flank and generated root from the exact curve; None:
     #: two cubics per flank, or 1 µm for arcs and lines (gearsvg.profiles.tooth.CURVE_TOLERANCE_MM).
     tolerance_mm: float | None = None
-    #: How flanks and generated roots are drawn: "cubic", "arc" or "line" (CURVE_FORMS).
+    #: How flanks and generated roots are drawn: "cubic", "arc" or "line" (gearsvg.profiles.curves.CURVE_FORMS).
     curves: str = "cubic"
     # Resolved coefficients, filled in by __post_init__.
     ha: float = field(init=False, repr=False)
@@ -139,8 +97,7 @@ class InvoluteSpec(Diameters):
         if self.root not in ROOTS:
             raise ValueError(f"root {self.root!r} is not one of {', '.join(ROOTS)}")
         self._check_root_options()
-        if self.curves not in CURVE_FORMS:
-            raise ValueError(f"curves {self.curves!r} is not one of {', '.join(CURVE_FORMS)}")
+        check_curve_form(self.curves)
         if self.tolerance_mm is not None:
             check_range("tolerance", self.tolerance_mm)
         object.__setattr__(self, "ha", float(ha))

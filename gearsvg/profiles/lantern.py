@@ -63,11 +63,12 @@ from dataclasses import dataclass
 from functools import lru_cache
 
 from gearsvg.errors import GeometryError
-from gearsvg.geometry import Arc, Contour, Segment, Vec, polar
+from gearsvg.geometry import ORIGIN, Arc, Contour, Segment, Vec, polar, short_arc
 from gearsvg.geometry.fitting import fit_exact
 from gearsvg.limits import DEFAULT_BACKLASH_PER_MODULE, check_range
 from gearsvg.numfmt import fmt_mm
 from gearsvg.profiles.bs978 import PRACTICAL_ADDENDUM
+from gearsvg.profiles.curves import check_curve_form, check_float_tolerance, check_segment_budget
 from gearsvg.profiles.epicycloid import (
     BISECTIONS,
     DEGENERATE_FRACTION,
@@ -79,9 +80,7 @@ from gearsvg.profiles.epicycloid import (
     estimate_chords,
     pointed_parameter,
     radius_parameter,
-    short_arc,
 )
-from gearsvg.profiles.involute_spec import CURVE_FORMS, check_float_tolerance, check_segment_budget
 from gearsvg.profiles.period import CurvePiece, Diameters, Period
 from gearsvg.profiles.tooth import CURVE_TOLERANCE_MM
 
@@ -146,8 +145,7 @@ class LanternSpec(Diameters):
             check_range("addendum", self.addendum_coef)
         if self.backlash_mm is not None and not (0.0 <= self.backlash_mm < 1e6):
             raise ValueError(f"backlash {fmt_mm(self.backlash_mm)} mm must be zero or positive")
-        if self.curves not in CURVE_FORMS:
-            raise ValueError(f"curves {self.curves!r} is not one of {', '.join(CURVE_FORMS)}")
+        check_curve_form(self.curves)
         if self.tolerance_mm is not None:
             check_range("tolerance", self.tolerance_mm)
         self._check_geometry()
@@ -419,7 +417,7 @@ def lantern_disc_period(disc: LanternDisc, offset_mm: float = 0.0) -> Period:
     """One pitch of the disc's outline: an arc of radius r_L + D + d centred on +x."""
     r = disc.tip_radius_mm + float(offset_mm)
     half = math.pi / disc.teeth
-    arc = Arc.between(polar(r, -half), polar(r, half), Vec(0.0, 0.0), r, ccw=True)
+    arc = Arc.between(polar(r, -half), polar(r, half), ORIGIN, r, ccw=True)
     return Period((arc,), 2.0 * half, ())
 
 
@@ -506,7 +504,7 @@ def _period(spec: LanternSpec, d: float) -> Period:
         # The space's bottom, between the flanks turned apart by 2δ: an arc about the wheel's
         # centre, tangent to the root rounds at their lowest points.
         rf = bottom.norm()
-        half.append(short_arc(polar(rf, -math.pi / spec.teeth), bottom, Vec(0.0, 0.0), rf))
+        half.append(short_arc(polar(rf, -math.pi / spec.teeth), bottom, ORIGIN, rf))
     if spec.deep_root_only:
         half.append(short_arc(bottom, inwards(x, cd), cd, rp - d))
     else:

@@ -26,7 +26,7 @@ from typing import NamedTuple
 
 from gearsvg import numfmt
 from gearsvg.errors import GeometryError
-from gearsvg.geometry import Arc, Cubic, Line, Segment, Vec, mirror_x, polar, rotation
+from gearsvg.geometry import ORIGIN, Arc, Cubic, Line, Segment, Vec, mirror_x, polar, rotation, short_arc
 from gearsvg.geometry.fitting import biarc
 from gearsvg.numfmt import fmt_mm
 from gearsvg.profiles import fillet
@@ -54,8 +54,6 @@ __all__ = [
     "flank_segments",
     "tooth_period",
 ]
-
-ORIGIN = Vec(0.0, 0.0)
 
 #: Segments shorter than this fraction of the module are left out: the radial line when the
 #: fillet just reaches the base circle, the root arc when a largest fillet meets its twin.
@@ -240,12 +238,6 @@ def _check_fillet(spec: InvoluteSpec, beta_b: float) -> None:
         )
 
 
-def _short_arc(start: Vec, end: Vec, centre: Vec, radius: float) -> Arc:
-    """The arc about ``centre`` from ``start`` to ``end`` that turns less than half a circle."""
-    turn = (start - centre).cross(end - centre)
-    return Arc.between(start, end, centre, radius, ccw=turn > 0.0)
-
-
 def _check_offset(spec: InvoluteSpec, d: float) -> None:
     """An exact offset by d needs fillets of radius above d (they shrink by d)."""
     if d > 0.0 and spec.fillet_radius_mm <= d:
@@ -306,7 +298,7 @@ def _generated_half(spec: InvoluteSpec, d: float) -> tuple[list[Segment], Flank,
     segs: list[Segment]
     if fil.corner is not None and d > 0.0:
         # Round the undercut's edge: an arc of radius d about it, fillet to flank.
-        edge = _short_arc(fillet_cubics[-1].end, cubics[0].start, fil.corner, d)
+        edge = short_arc(fillet_cubics[-1].end, cubics[0].start, fil.corner, d)
         segs = [*fillet_cubics, edge, *cubics]
     else:
         # The fillet ends on the involute: share the flank's start point exactly.
@@ -315,7 +307,7 @@ def _generated_half(spec: InvoluteSpec, d: float) -> tuple[list[Segment], Flank,
     if d > 0.0:
         nominal = Flank(rb, -beta_b, 0.0, roll_angle(rb, ra))
         corner = nominal.point(nominal.theta_hi)
-        segs.append(_short_arc(cubics[-1].end, corner * ((ra + d) / ra), corner, d))
+        segs.append(short_arc(cubics[-1].end, corner * ((ra + d) / ra), corner, d))
     return segs, flank, cubics
 
 
@@ -371,7 +363,7 @@ def _external_half(spec: InvoluteSpec, d: float) -> tuple[list[Segment], Flank, 
     segs.extend(cubics)
     if d > 0.0:
         corner = nominal.point(theta_a)
-        segs.append(_short_arc(cubics[-1].end, corner * ((ra + d) / ra), corner, d))
+        segs.append(short_arc(cubics[-1].end, corner * ((ra + d) / ra), corner, d))
     return segs, flank, cubics
 
 
@@ -415,7 +407,7 @@ def _internal_half(spec: InvoluteSpec, d: float) -> tuple[list[Segment], Flank, 
         segs.append(Line(polar(ra, -beta_b), cubics[0].start))
     elif d > 0.0:
         corner = nominal.point(theta_lo)
-        segs.append(_short_arc(corner * ((ra - d) / ra), cubics[0].start, corner, d))
+        segs.append(short_arc(corner * ((ra - d) / ra), cubics[0].start, corner, d))
     segs.extend(cubics)
     if rho > 0.0:
         fillet_top = cubics[-1].end

@@ -12,6 +12,7 @@ from operator import itemgetter
 from typing import Any, NamedTuple
 
 from gearsvg.geometry import Arc, Contour, Cubic, Drawing, Line, MarkCircle, MarkLine, MarkText, Pattern, Vec
+from gearsvg.limits import MM_PER_INCH
 from gearsvg.numfmt import DEFAULT_DECIMALS, fmt, fmt_many, fmt_units, straight_when_written, units
 from gearsvg.writers import full_circle
 
@@ -32,10 +33,6 @@ class SvgOptions(NamedTuple):
     units: str = "mm"
     #: (x, y, width, height) in mm of the page, e.g. a sheet; None: the drawing plus a margin.
     page: tuple[float, float, float, float] | None = None
-
-
-#: Millimetres in an inch.
-MM_PER_INCH = 25.4
 
 
 def document_size(w_mm: float, h_mm: float, units: str) -> tuple[str, str]:
