@@ -65,3 +65,64 @@ def test_patterned_refuses_pieces_that_do_not_meet() -> None:
     a, b, c = Vec(1.0, 0.0), Vec(0.0, 1.0), Vec(-1.0, 0.5)
     with pytest.raises(ValueError, match=r"contour pieces 0 and 1 are 1\.12 mm apart"):
         Contour.patterned((Line(a, b), Line(c, a)), 4, math.pi / 2)
+
+
+def _chains_exactly(segs: tuple, pitch: float) -> bool:  # type: ignore[type-arg]
+    """Each end is the next start, the same floats; the last end is the first start turned."""
+    from gearsvg.geometry import rotation
+
+    ends = [s.end for s in segs]
+    starts = [s.start for s in segs[1:]] + [rotation(pitch)(segs[0].start)]
+    return all(repr(e) == repr(s) for e, s in zip(ends, starts, strict=True))
+
+
+@pytest.mark.parametrize(
+    ("start_turn", "tip_y", "gap_radius", "count"),
+    [
+        pytest.param(0.05, -0.2, 1.5, 4, id="tip-arc-and-root-arc"),
+        pytest.param(0.0, -1e-17, None, 2, id="meets-on-the-axis"),
+        pytest.param(0.0, -0.2, None, 3, id="tip-arc-no-root-arc"),
+    ],
+)
+def test_mirrored_period_is_h_an_arc_and_u(
+    start_turn: float, tip_y: float, gap_radius: float | None, count: int
+) -> None:
+    """H, the middle arc (where H ends off the axis), U = H mirrored and reversed, the gap arc
+    (where asked for and needed); every joint the same floats, the last end H's start turned."""
+    from gearsvg.geometry import Arc, mirror_x, mirrored_period, polar
+
+    pitch = 2 * math.pi / 10
+    half = (Line(polar(1.5, -pitch / 2 + start_turn), Vec(2.0, tip_y)),)
+    segs, upper = mirrored_period(half, pitch, 2.0, gap_radius, 1e-9)
+    assert len(segs) == count
+    assert segs[0] == half[0]
+    if tip_y < -1e-9:
+        assert isinstance(segs[1], Arc) and segs[1].radius == 2.0 and segs[1].sweep > 0
+    assert upper == tuple(segs[-len(upper) :]) if gap_radius is None else upper == tuple(segs[-2:-1])
+    mirrored = mirror_x(half[0]).reversed()
+    assert upper[0].start == (half[0].end if tip_y > -1e-9 else mirrored.start)
+    assert isinstance(segs[-1], Arc) == (gap_radius is not None)
+    assert _chains_exactly(segs, pitch)
+
+
+@pytest.mark.parametrize(
+    ("kw", "offset"),
+    [
+        pytest.param(
+            {"module_mm": 2, "teeth": 6, "pressure_angle_deg": 25, "root": "generated"}, 0.0, id="generated"
+        ),
+        pytest.param({"module_mm": 1, "teeth": 8}, 0.1, id="generated-kerfed"),
+        pytest.param(
+            {"module_mm": 2, "teeth": 6, "internal": True, "pressure_angle_deg": 14.5}, 0.0, id="ring"
+        ),
+        pytest.param({"module_mm": 3, "teeth": 17, "root": "arc"}, 0.05, id="arc-root-kerfed"),
+    ],
+)
+def test_tooth_periods_chain_exactly(kw: dict, offset: float) -> None:  # type: ignore[type-arg]
+    """An involute period keeps the Period promise (gearsvg.profiles.period): each segment's end
+    is the next one's start and the last end the first start turned, as the same floats."""
+    from gearsvg.parts.spec import GearSpec
+    from gearsvg.profiles.tooth import tooth_period
+
+    period = tooth_period(GearSpec(**kw).tooth, offset)
+    assert _chains_exactly(period.segments, period.pitch_angle)

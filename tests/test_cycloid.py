@@ -13,6 +13,7 @@ from shapely.geometry import Polygon
 
 from gearsvg.errors import GeometryError
 from gearsvg.geometry import Arc, Line, Vec, rotation
+from gearsvg.geometry.search import golden_section_min
 from gearsvg.profiles.cycloid import (
     NEGLIGIBLE_CORNER,
     CycloidalSpec,
@@ -214,22 +215,7 @@ def distance_to_epicycloid(
         x, y = epicycloid_xy(big, rho, origin, t)
         return (x - p.x) ** 2 + (y - p.y) ** 2
 
-    g = (math.sqrt(5.0) - 1.0) / 2.0
-    a, b = lo, hi
-    c, d = b - g * (b - a), a + g * (b - a)
-    fc, fd = dist2(c), dist2(d)
-    for _ in range(200):
-        if b - a < 1e-15 * (1.0 + abs(b)):
-            break
-        if fc < fd:
-            b, d, fd = d, c, fc
-            c = b - g * (b - a)
-            fc = dist2(c)
-        else:
-            a, c, fc = c, d, fd
-            d = a + g * (b - a)
-            fd = dist2(d)
-    t = min(max((a + b) / 2, t0), t1)
+    t = min(max(golden_section_min(dist2, lo, hi, 200, rel_width=1e-15).middle, t0), t1)
     return math.sqrt(dist2(t)), t
 
 

@@ -16,6 +16,7 @@ import pytest
 
 from gearsvg.errors import GeometryError
 from gearsvg.geometry import Contour, Segment, Vec, rotation
+from gearsvg.geometry.search import golden_section_min
 from gearsvg.profiles.disc import (
     DISC_TOLERANCE_PER_MM,
     DiscOutline,
@@ -74,19 +75,7 @@ def exact_distance(
         p = curve.point(t)
         return (p.x - q.x) ** 2 + (p.y - q.y) ** 2
 
-    g = (math.sqrt(5.0) - 1.0) / 2.0
-    a, b = hi - g * (hi - lo), lo + g * (hi - lo)
-    fa, fb = f(a), f(b)
-    for _ in range(80):
-        if fa < fb:
-            hi, b, fb = b, a, fa
-            a = hi - g * (hi - lo)
-            fa = f(a)
-        else:
-            lo, a, fa = a, b, fb
-            b = lo + g * (hi - lo)
-            fb = f(b)
-    t = (lo + hi) / 2.0
+    t = golden_section_min(f, lo, hi, 80).middle
     p = curve.point(t)
     nrm = curve.normal(t)
     return (q.x - p.x) * nrm.x + (q.y - p.y) * nrm.y, i

@@ -10,6 +10,7 @@ import pytest
 
 from gearsvg.errors import GeometryError
 from gearsvg.geometry import Arc, Segment, Vec, rotation
+from gearsvg.geometry.search import golden_section_min
 from gearsvg.profiles.lantern import (
     LanternSpec,
     lantern_warnings,
@@ -125,15 +126,8 @@ def distance_to_segment(seg: Segment, p: Vec) -> float:
         return (seg.point(u) - p).norm()
 
     k = min(range(65), key=lambda i: dist(i / 64))
-    a, b = max(k - 1, 0) / 64, min(k + 1, 64) / 64
-    g = (math.sqrt(5.0) - 1.0) / 2.0
-    for _ in range(80):
-        c, d = b - g * (b - a), a + g * (b - a)
-        if dist(c) < dist(d):
-            b = d
-        else:
-            a = c
-    return min(dist((a + b) / 2), dist(0.0), dist(1.0))
+    t = golden_section_min(dist, max(k - 1, 0) / 64, min(k + 1, 64) / 64, 80).middle
+    return min(dist(t), dist(0.0), dist(1.0))
 
 
 def distance_to_wheel(spec: LanternSpec, p: Vec) -> float:

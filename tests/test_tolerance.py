@@ -22,6 +22,7 @@ import shapely
 from shapely.geometry import LineString
 
 from gearsvg.cli import cli
+from gearsvg.geometry.search import golden_section_min
 from gearsvg.parts.gear import toothed_contour
 from gearsvg.parts.spec import GearSpec
 from gearsvg.profiles.tooth import root_form, tooth_period
@@ -366,20 +367,7 @@ def biarc_piece(a: float, b: float) -> float:
         pts = np.vstack([arc_points(p0, u0, j), arc_points(p1, -u1, j)])
         return float(np.max(np.abs(unit_deviation(pts[:, 0], pts[:, 1]))))
 
-    g = (math.sqrt(5) - 1) / 2
-    lo, hi = -3.0, 3.0
-    x1, x2 = hi - g * (hi - lo), lo + g * (hi - lo)
-    f1, f2 = err(x1), err(x2)
-    for _ in range(40):
-        if f1 < f2:
-            hi, x2, f2 = x2, x1, f1
-            x1 = hi - g * (hi - lo)
-            f1 = err(x1)
-        else:
-            lo, x1, f1 = x1, x2, f2
-            x2 = lo + g * (hi - lo)
-            f2 = err(x2)
-    return min(f1, f2, err(0.0))
+    return min(golden_section_min(err, -3.0, 3.0, 40).fx, err(0.0))
 
 
 def chord_piece(a: float, b: float) -> float:

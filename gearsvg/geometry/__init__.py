@@ -8,7 +8,7 @@ next segment's start point (the same float values), so that writers can emit sha
 vertices once and readers see an exactly closed outline.
 """
 
-from gearsvg.geometry.contours import STITCH_TOLERANCE, Contour
+from gearsvg.geometry.contours import STITCH_TOLERANCE, Contour, mirrored_period
 from gearsvg.geometry.drawings import Drawing, Mark, MarkCircle, MarkLine, MarkText, Motion, Part, cross
 from gearsvg.geometry.patterns import Pattern
 from gearsvg.geometry.segments import Arc, Cubic, Line, Segment, mirror_x, rotate, short_arc, translate
@@ -34,6 +34,7 @@ __all__ = [
     "Vec",
     "cross",
     "mirror_x",
+    "mirrored_period",
     "polar",
     "rotate",
     "rotation",

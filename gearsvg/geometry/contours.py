@@ -8,8 +8,8 @@ from collections.abc import Iterable, Iterator, Sequence
 from typing import NamedTuple
 
 from gearsvg.geometry.patterns import Pattern
-from gearsvg.geometry.segments import Line, Segment
-from gearsvg.geometry.vectors import PointMap, Vec, rotation
+from gearsvg.geometry.segments import Arc, Line, Segment, mirror_x
+from gearsvg.geometry.vectors import ORIGIN, PointMap, Vec, rotation
 
 #: Largest gap, relative to the contour's size, that :func:`Contour.closed` closes by
 #: snapping an end point onto the next start point.  Pieces built from the same formulas but
@@ -96,3 +96,31 @@ class Contour(NamedTuple):
                 area += prev.cross(p)
                 prev = p
         return area / 2.0
+
+
+def mirrored_period(
+    half: Sequence[Segment], pitch_angle: float, middle_radius: float, gap_radius: float | None, tiny: float
+) -> tuple[tuple[Segment, ...], tuple[Segment, ...]]:
+    """(period, U): one period symmetric in the x axis, made from H, its half below the axis.
+
+    H runs CCW up to the axis; U is H mirrored in the axis (y → −y) and reversed.  The period
+    is H, an arc about the origin of ``middle_radius`` from H's end to U's start (where they
+    are more than ``tiny`` apart), U, and an arc of ``gap_radius`` from U's end to H's start
+    turned by ``pitch_angle`` (where those are more than ``tiny`` apart, and ``gap_radius`` is
+    not None).  Ends closer than ``tiny`` are made the same floats: U's start is H's end, U's
+    last end is H's start turned.
+    """
+    upper = [mirror_x(s).reversed() for s in reversed(half)]
+    segs: list[Segment] = list(half)
+    if (upper[0].start - half[-1].end).norm() > tiny:
+        segs.append(Arc.between(half[-1].end, upper[0].start, ORIGIN, middle_radius, ccw=True))
+    else:
+        upper[0] = upper[0].with_ends(half[-1].end, upper[0].end)
+    segs.extend(upper)
+    next_start = rotation(pitch_angle)(half[0].start)
+    if gap_radius is not None and (next_start - upper[-1].end).norm() > tiny:
+        segs.append(Arc.between(upper[-1].end, next_start, ORIGIN, gap_radius, ccw=True))
+    else:
+        segs[-1] = segs[-1].with_ends(segs[-1].start, next_start)
+        upper[-1] = segs[-1]
+    return tuple(segs), tuple(upper)

@@ -16,10 +16,10 @@ from __future__ import annotations
 
 import itertools
 import math
-from collections.abc import Callable
 from typing import NamedTuple
 
 from gearsvg.geometry import Arc, Cubic, Line, Segment, Vec
+from gearsvg.geometry.search import golden_section_min
 from gearsvg.numfmt import BULGE_DECIMALS, quantize
 from gearsvg.parts.gear import toothed_contour
 from gearsvg.parts.spec import GearSpec
@@ -47,6 +47,9 @@ ARTICLE_FRACTIONS = (0.01, 0.05, 0.11, 0.20, 0.31, 0.44, 0.60, 0.79, 1.00)
 #: Samples per segment for the maximum; each of the (at most three) humps of the error is then
 #: refined by golden-section search, so the maximum is found to about 1e-6 relative.
 SAMPLES_PER_SEGMENT = 400
+
+#: Golden-section steps on each hump: 0.618⁶⁰ ≈ 3e-13 of its two samples' span.
+HUMP_STEPS = 60
 
 #: Names of the kinds of segment, as reported.
 SEGMENT_KINDS = ("cubic", "arc", "line")
@@ -95,23 +98,6 @@ def drawn_flank(spec: GearSpec, offset_mm: float = 0.0) -> DrawnFlank:
     return DrawnFlank(tuple(segs[first : first + n]), segs[first - 1], exact)
 
 
-def _golden_max(f: Callable[[float], float], lo: float, hi: float) -> float:
-    g = (math.sqrt(5.0) - 1.0) / 2.0
-    a, b = lo, hi
-    x1, x2 = b - g * (b - a), a + g * (b - a)
-    f1, f2 = f(x1), f(x2)
-    for _ in range(60):
-        if f1 > f2:
-            b, x2, f2 = x2, x1, f1
-            x1 = b - g * (b - a)
-            f1 = f(x1)
-        else:
-            a, x1, f1 = x1, x2, f2
-            x2 = a + g * (b - a)
-            f2 = f(x2)
-    return float(max(f1, f2))
-
-
 def max_deviation_mm(
     seg: Segment, rb: float, origin: float, sense: int = 1, samples: int = SAMPLES_PER_SEGMENT
 ) -> float:
@@ -120,11 +106,15 @@ def max_deviation_mm(
     def err(t: float) -> float:
         return abs(deviation(seg.point(t), rb, origin, sense))
 
+    def below(t: float) -> float:  # the hump's top as a minimum
+        return -err(t)
+
     vals = [err(i / samples) for i in range(samples + 1)]
     best = max(vals)
     for i in range(1, samples):
         if vals[i] >= vals[i - 1] and vals[i] >= vals[i + 1]:
-            best = max(best, _golden_max(err, (i - 1) / samples, (i + 1) / samples))
+            top = -golden_section_min(below, (i - 1) / samples, (i + 1) / samples, HUMP_STEPS).fx
+            best = max(best, top)
     return best
 
 

@@ -87,7 +87,7 @@ from dataclasses import dataclass, field
 from functools import lru_cache
 
 from gearsvg.errors import GeometryError
-from gearsvg.geometry import Arc, Line, Segment, Vec, polar, short_arc
+from gearsvg.geometry import Arc, Line, Segment, Vec, mirrored_period, polar, short_arc
 from gearsvg.geometry.fitting import fit_exact
 from gearsvg.limits import check_range
 from gearsvg.numfmt import ROUNDING_SHARE, fmt_mm
@@ -107,7 +107,6 @@ from gearsvg.profiles.epicycloid import (
     TOLERANCE_PER_MODULE,
     Epicycloid,
     MirroredCurve,
-    assemble,
     curve_kind,
     estimate_chords,
     pointed_parameter,
@@ -133,7 +132,6 @@ __all__ = [
     "MirroredCurve",
     "PinionProfile",
     "addendum_factor",
-    "assemble",
     "centre_distance_mm",
     "curve_kind",
     "cycloid_pair",
@@ -642,7 +640,7 @@ def _period(spec: CycloidalSpec, d: float) -> Period:
                 half.append(short_arc(end, Vec(ra + d, 0.0), tip, d))
     for i in range(1, len(half)):
         half[i] = half[i].with_ends(half[i - 1].end, half[i].end)
-    segs, upper = assemble(half, spec.teeth, ra + d, tiny)
+    segs, upper = mirrored_period(half, 2.0 * math.pi / spec.teeth, ra + d, None, tiny)
     if spec.addendum_form == "exact":
         # H is the root round, the radial line, the k flank segments and perhaps a corner;
         # U holds them mirrored and reversed.

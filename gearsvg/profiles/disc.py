@@ -100,6 +100,7 @@ from typing import NamedTuple
 from gearsvg.errors import GeometryError
 from gearsvg.geometry import Segment, Vec, rotation
 from gearsvg.geometry.fitting import fit_exact
+from gearsvg.geometry.search import foot_parameter, golden_section_min
 from gearsvg.limits import check_range
 from gearsvg.numfmt import fmt_mm, rounding_bound_mm, tolerance_decimals
 from gearsvg.profiles.curves import check_curve_form
@@ -127,10 +128,6 @@ DISC_TOLERANCE_PER_MM = 5e-5
 
 #: The kind of fitted piece (gearsvg.geometry.fitting.fit_exact) for each form of curve.
 FIT_KIND = {"cubic": "minimax", "arc": "arc", "line": "line"}
-
-#: Newton steps allowed when a point's foot on the epitrochoid is sought; from a hint within
-#: the piece it converges to the float limit in 3 to 5.
-FOOT_ITERATIONS = 30
 
 #: Samples of half a lobe where the pressure angle's least value is bracketed, and the
 #: golden-section steps that refine it (to 1e-12 of the half lobe).
@@ -194,19 +191,7 @@ class Epitrochoid(NamedTuple):
 
     def foot(self, p: Vec, t: float) -> float:
         """The parameter of p's foot on P near t: Newton's method on (P(τ) − p)·P′(τ) = 0."""
-        tau = t
-        for _ in range(FOOT_ITERATIONS):
-            px, py, d1x, d1y, d2x, d2y = self.derivatives(tau)
-            ex, ey = px - p.x, py - p.y
-            g = ex * d1x + ey * d1y
-            dg = d1x * d1x + d1y * d1y + ex * d2x + ey * d2y
-            if dg <= 0.0:
-                break
-            step = g / dg
-            tau -= step
-            if abs(step) <= 1e-15 * (1.0 + abs(tau)):
-                break
-        return tau
+        return foot_parameter(self.derivatives, p, t)
 
     def error(self, p: Vec, t: float) -> float:
         """Signed distance of p from P, positive outwards (ExactCurve)."""
@@ -587,19 +572,7 @@ def drive_report(spec: DiscSpec) -> DiscReport:
     alphas = [pressure_angle(spec, t) for t in ts]
     i = min(range(len(ts)), key=alphas.__getitem__)
     lo, hi = ts[max(i - 1, 0)], ts[min(i + 1, len(ts) - 1)]
-    g = (math.sqrt(5.0) - 1.0) / 2.0
-    a, b = hi - g * (hi - lo), lo + g * (hi - lo)
-    fa, fb = pressure_angle(spec, a), pressure_angle(spec, b)
-    for _ in range(PRESSURE_REFINE):
-        if fa < fb:
-            hi, b, fb = b, a, fa
-            a = hi - g * (hi - lo)
-            fa = pressure_angle(spec, a)
-        else:
-            lo, a, fa = a, b, fb
-            b = lo + g * (hi - lo)
-            fb = pressure_angle(spec, b)
-    t_min = (lo + hi) / 2.0
+    t_min = golden_section_min(lambda t: pressure_angle(spec, t), lo, hi, PRESSURE_REFINE).middle
     a_min = min(pressure_angle(spec, t_min), alphas[i])
     where = spec.outline.point(t_min).angle()
     k_max, k_min = max_curvature(spec.radius_mm, spec.eccentricity_mm, spec.pins)

@@ -1,4 +1,4 @@
-"""Epicycloids as exact curves, and the helpers that fit and assemble a cycloidal period.
+"""Epicycloids as exact curves, and the helpers that fit a cycloidal period.
 
 Shared by gearsvg.profiles.cycloid (BS 978-2 wheels and pinions) and gearsvg.profiles.lantern
 (a wheel driving a lantern's pins); see gearsvg.profiles.cycloid for the frame and orientation.
@@ -9,7 +9,8 @@ from __future__ import annotations
 import math
 from typing import NamedTuple
 
-from gearsvg.geometry import ORIGIN, Arc, Segment, Vec, mirror_x, rotation
+from gearsvg.geometry import Vec
+from gearsvg.geometry.search import newton_root
 
 __all__ = [
     "BISECTIONS",
@@ -17,7 +18,6 @@ __all__ = [
     "TOLERANCE_PER_MODULE",
     "Epicycloid",
     "MirroredCurve",
-    "assemble",
     "curve_kind",
     "estimate_chords",
     "pointed_parameter",
@@ -29,9 +29,12 @@ TOLERANCE_PER_MODULE = 5e-5
 #: Segments shorter than this fraction of the module are left out (as gearsvg.profiles.tooth).
 DEGENERATE_FRACTION = 1e-9
 
-#: Newton steps allowed when finding a point's foot on an epicycloid; from a hint within a
-#: piece's parameter span it converges in 3 to 5.
-FOOT_ITERATIONS = 40
+#: The foot point's Newton iteration stops after a step under this fraction of (1 + |t|):
+#: finer than the other curves' (gearsvg.geometry.search.FOOT_STEP_TOLERANCE) and below the
+#: float spacing of t ≳ 1, so that a converged iteration may go on by ulps up to
+#: FOOT_ITERATIONS; kept, as a coarser stop moves feet by an ulp and with them the last bits
+#: of the fitted pieces.
+EPICYCLOID_STEP_TOLERANCE = 1e-16
 
 #: Bisection steps for parameters found by search (2⁻²⁰⁰ of the span: to the last bit).
 BISECTIONS = 200
@@ -129,18 +132,18 @@ class Epicycloid(NamedTuple):
         curve, so Newton's method converges from any hint within a fitted piece.
         """
         rate = self.turn_rate
-        for _ in range(FOOT_ITERATIONS):
-            ex, ey, c, s = self._frame(t)
-            dx, dy = ex - p.x, ey - p.y
-            h = dx * c + dy * s
-            dh = self.speed(t) + rate * (-dx * s + dy * c)
-            if dh <= 0.0:
-                break
-            step = h / dh
-            t -= step
-            if abs(step) <= 1e-16 * (1.0 + abs(t)):
-                break
-        return t
+        frame, px, py = self._frame, p.x, p.y
+        # v(t) as speed() has it, inline: this runs in every fit's innermost loop.
+        big, rho = self.pitch_radius, self.rolling_radius
+        k, w = 2.0 * (big + rho), 2.0 * rho
+        sin = math.sin
+
+        def residual(t: float) -> tuple[float, float]:
+            ex, ey, c, s = frame(t)
+            dx, dy = ex - px, ey - py
+            return dx * c + dy * s, k * sin(big * t / w) + rate * (-dx * s + dy * c)
+
+        return newton_root(residual, t, EPICYCLOID_STEP_TOLERANCE)
 
     def error(self, p: Vec, t: float) -> float:
         """Signed distance of p from the drawn curve, positive outwards (into the waste).
@@ -229,21 +232,3 @@ def estimate_chords(curve: Epicycloid, t0: float, t1: float, tolerance: float, s
         w = max(curve.speed(t) + curve.offset * rate, 0.0)
         total += math.sqrt(rate * w / (8.0 * tolerance)) * h
     return total + 1.0
-
-
-def assemble(
-    half: list[Segment], teeth: int, tip_radius: float, tiny: float
-) -> tuple[tuple[Segment, ...], tuple[Segment, ...]]:
-    """(period, U): H, the tip land (when H ends off the centre line), U = H mirrored and reversed,
-    the last end set to H's start turned by 2π/z (the same point, to the last bit)."""
-    upper = [mirror_x(s).reversed() for s in reversed(half)]
-    segs: list[Segment] = list(half)
-    if (upper[0].start - half[-1].end).norm() > tiny:
-        segs.append(Arc.between(half[-1].end, upper[0].start, ORIGIN, tip_radius, ccw=True))
-    else:
-        upper[0] = upper[0].with_ends(half[-1].end, upper[0].end)
-    segs.extend(upper)
-    next_start = rotation(2.0 * math.pi / teeth)(half[0].start)
-    segs[-1] = segs[-1].with_ends(segs[-1].start, next_start)
-    upper[-1] = segs[-1]
-    return tuple(segs), tuple(upper)

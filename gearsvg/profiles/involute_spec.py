@@ -66,7 +66,7 @@ class InvoluteSpec(Diameters):
     #: Largest deviation (mm) of each drawn flank and generated root from the exact curve; None:
     #: two cubics per flank, or 1 µm for arcs and lines (gearsvg.profiles.tooth.CURVE_TOLERANCE_MM).
     tolerance_mm: float | None = None
-    #: How flanks and generated roots are drawn: "cubic", "arc" or "line" (gearsvg.profiles.curves.CURVE_FORMS).
+    #: How flanks and generated roots are drawn: "cubic", "arc" or "line" (profiles.curves.CURVE_FORMS).
     curves: str = "cubic"
     # Resolved coefficients, filled in by __post_init__.
     ha: float = field(init=False, repr=False)

@@ -63,7 +63,7 @@ from dataclasses import dataclass
 from functools import lru_cache
 
 from gearsvg.errors import GeometryError
-from gearsvg.geometry import ORIGIN, Arc, Contour, Segment, Vec, polar, short_arc
+from gearsvg.geometry import ORIGIN, Arc, Contour, Segment, Vec, mirrored_period, polar, short_arc
 from gearsvg.geometry.fitting import fit_exact
 from gearsvg.limits import DEFAULT_BACKLASH_PER_MODULE, check_range
 from gearsvg.numfmt import fmt_mm
@@ -75,7 +75,6 @@ from gearsvg.profiles.epicycloid import (
     TOLERANCE_PER_MODULE,
     Epicycloid,
     MirroredCurve,
-    assemble,
     curve_kind,
     estimate_chords,
     pointed_parameter,
@@ -524,7 +523,7 @@ def _period(spec: LanternSpec, d: float) -> Period:
         half.append(short_arc(flank[-1].end, corner * ((ra + d) / corner.norm()), corner, d))
     for i in range(1, len(half)):
         half[i] = half[i].with_ends(half[i - 1].end, half[i].end)
-    segs, upper = assemble(half, spec.teeth, ra + d, tiny)
+    segs, upper = mirrored_period(half, 2.0 * math.pi / spec.teeth, ra + d, None, tiny)
     k = len(flank)
     first = len(half) - k - (1 if d > 0.0 else 0)
     drawn = tuple(half[first : first + k])

@@ -40,6 +40,7 @@ from typing import NamedTuple
 from gearsvg.errors import GeometryError
 from gearsvg.geometry import Cubic, Segment, Vec
 from gearsvg.geometry.fitting import ORDERS, greedy_cover, minimax_g1, piece_error, piece_segments
+from gearsvg.geometry.search import foot_parameter
 from gearsvg.limits import ISO53_ADDENDUM, ISO53_DEDENDUM, ISO53_RACK_TIP
 from gearsvg.numfmt import fmt_mm
 from gearsvg.profiles.involute import COVER_MARGIN, polar_angle
@@ -247,11 +248,6 @@ def fit_curve(
 _SAMPLE_ORDER = (8, 4, 12, 2, 6, 10, 14, 1, 3, 5, 7, 9, 11, 13, 15)
 
 
-#: Newton steps allowed when a point's foot on the trochoid is sought; from a hint within the
-#: piece it converges to the float limit in 3 to 5.
-FOOT_ITERATIONS = 30
-
-
 class EnvelopeCurve(NamedTuple):
     """The fillet offset by d, E(φ), as an exact curve (gearsvg.geometry.fitting.ExactCurve).
 
@@ -289,18 +285,7 @@ class EnvelopeCurve(NamedTuple):
 
     def error(self, p: Vec, t: float) -> float:
         """Signed distance of p from E: positive on the side away from the trochoid."""
-        phi = t
-        for _ in range(FOOT_ITERATIONS):
-            tx, ty, d1x, d1y, d2x, d2y = self._t(phi)
-            ex, ey = tx - p.x, ty - p.y
-            g = ex * d1x + ey * d1y
-            dg = d1x * d1x + d1y * d1y + ex * d2x + ey * d2y
-            if dg <= 0.0:
-                break
-            step = g / dg
-            phi -= step
-            if abs(step) <= 1e-15 * (1.0 + abs(phi)):
-                break
+        phi = foot_parameter(self._t, p, t)
         tx, ty, _, _, _, _ = self._t(phi)
         e = envelope(self.rack, phi, self.d)
         # The unit normal from T towards E, and p's distance along it beyond E.

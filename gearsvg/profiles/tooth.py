@@ -26,7 +26,17 @@ from typing import NamedTuple
 
 from gearsvg import numfmt
 from gearsvg.errors import GeometryError
-from gearsvg.geometry import ORIGIN, Arc, Cubic, Line, Segment, Vec, mirror_x, polar, rotation, short_arc
+from gearsvg.geometry import (
+    Arc,
+    Cubic,
+    Line,
+    Segment,
+    Vec,
+    mirrored_period,
+    polar,
+    rotation,
+    short_arc,
+)
 from gearsvg.geometry.fitting import biarc
 from gearsvg.numfmt import fmt_mm
 from gearsvg.profiles import fillet
@@ -470,9 +480,7 @@ def _tooth_period(spec: InvoluteSpec, offset_mm: float) -> ToothPeriod:
         half, flank, cubics = _generated_half(spec, d)
     else:
         half, flank, cubics = _external_half(spec, d)
-    upper = [mirror_x(s).reversed() for s in reversed(half)]
     pitch = 2.0 * math.pi / spec.teeth
-    next_start = rotation(pitch)(half[0].start)
     ra, rf = (
         (spec.tip_radius_mm - d, spec.root_radius_mm - d)
         if spec.internal
@@ -484,13 +492,8 @@ def _tooth_period(spec: InvoluteSpec, offset_mm: float) -> ToothPeriod:
     # External: the tip arc crosses the tooth, the root arc the space.  A ring: the other way.
     across_middle, across_gap = (rf, ra) if spec.internal else (ra, rf)
     tiny = DEGENERATE_FRACTION * spec.module_mm
-    segs: list[Segment] = list(half)
-    if (upper[0].start - half[-1].end).norm() > tiny:
-        segs.append(Arc.between(half[-1].end, upper[0].start, ORIGIN, across_middle, ccw=True))
-    segs.extend(upper)
-    if (next_start - upper[-1].end).norm() > tiny:
-        segs.append(Arc.between(upper[-1].end, next_start, ORIGIN, across_gap, ccw=True))
-    return ToothPeriod(tuple(segs), flank, cubics, pitch)
+    segs, _ = mirrored_period(half, pitch, across_middle, across_gap, tiny)
+    return ToothPeriod(segs, flank, cubics, pitch)
 
 
 #: How far (mm per mm of module) the arc root may stand proud of the generated one and still
