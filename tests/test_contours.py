@@ -126,3 +126,33 @@ def test_tooth_periods_chain_exactly(kw: dict, offset: float) -> None:  # type: 
 
     period = tooth_period(GearSpec(**kw).tooth, offset)
     assert _chains_exactly(period.segments, period.pitch_angle)
+
+
+def _square_contours() -> list[Contour]:
+    from gearsvg.geometry import Arc
+
+    a, b, c = Vec(0.0, 0.0), Vec(1.0, 0.0), Vec(1.0, 1.0)
+    plain = Contour.closed(
+        [Line(a, b), Line(b, c), Arc.between(c, a, Vec(0.5, 0.5), 0.5**0.5, ccw=True)], "MARK"
+    )
+    patterned = Contour.patterned((Line(Vec(1.0, 0.0), Vec(0.0, 1.0)),), 4, math.pi / 2)
+    return [plain, patterned]
+
+
+@pytest.mark.parametrize("k", [0, 1], ids=["tuple", "pattern"])
+def test_contour_is_a_value_that_copies_and_pickles_whole(k: int) -> None:
+    """Replacing, copying and pickling keep segments and layer (a NamedTuple whose __iter__
+    gave the segments made copy.copy and pickle build a contour of its first segment)."""
+    import copy
+    import dataclasses
+    import pickle
+
+    c = _square_contours()[k]
+    for twin in (copy.copy(c), copy.deepcopy(c), pickle.loads(pickle.dumps(c))):
+        assert twin == c and hash(twin) == hash(c)
+        assert twin.layer == c.layer and tuple(twin.segments) == tuple(c.segments)
+    moved = dataclasses.replace(c, layer="CUT2")
+    assert moved.layer == "CUT2" and moved.segments is c.segments and moved != c
+    assert list(c) == list(c.segments)
+    with pytest.raises(dataclasses.FrozenInstanceError):
+        c.layer = "X"  # type: ignore[misc]

@@ -5,7 +5,7 @@ so that writers emit shared vertices once and readers see an exactly closed outl
 from __future__ import annotations
 
 from collections.abc import Iterable, Iterator, Sequence
-from typing import NamedTuple
+from dataclasses import dataclass
 
 from gearsvg.geometry.patterns import Pattern
 from gearsvg.geometry.segments import Arc, Line, Segment, mirror_x
@@ -18,12 +18,22 @@ from gearsvg.geometry.vectors import ORIGIN, PointMap, Vec, rotation
 STITCH_TOLERANCE = 1e-9
 
 
-class Contour(NamedTuple):
-    """A closed chain of segments on a layer (``CUT`` unless said otherwise)."""
+@dataclass(frozen=True, slots=True)
+class Contour:
+    """A closed chain of segments on a layer (``CUT`` unless said otherwise).
+
+    A value: equal when its segments and layer are, hashable, copied and pickled as one.
+    Iterating it gives its segments.
+    """
 
     #: A tuple, or a :class:`Pattern` (which equals the tuple of its segments).
     segments: Sequence[Segment]
     layer: str = "CUT"
+
+    def __reduce__(self) -> tuple[type[Contour], tuple[Sequence[Segment], str]]:
+        # Pickled and copied by its fields through the constructor, whatever the Python
+        # version's default for frozen slotted classes.
+        return (Contour, (self.segments, self.layer))
 
     @staticmethod
     def closed(segments: Iterable[Segment], layer: str = "CUT") -> Contour:
@@ -82,7 +92,7 @@ class Contour(NamedTuple):
     def reversed(self) -> Contour:
         return Contour(tuple(s.reversed() for s in reversed(self.segments)), self.layer)
 
-    def __iter__(self) -> Iterator[Segment]:  # type: ignore[override]
+    def __iter__(self) -> Iterator[Segment]:
         return iter(self.segments)
 
     def signed_area(self, steps: int = 16) -> float:
