@@ -165,6 +165,24 @@ def test_same_bytes_under_any_hash_seed(version: str, tmp_path: pytest.TempPathF
     assert len(outs) == 1
 
 
+def test_a_callers_own_ezdxf_documents_keep_their_metadata(article: tuple[GearSpec, bytes]) -> None:
+    """to_dxf fixes creation times and GUIDs for its own bytes only: ezdxf's process-wide
+    option is as it was afterwards, and a document the caller makes then gets real ones."""
+    import io
+
+    from ezdxf import options as ezdxf_options  # type: ignore[attr-defined]
+
+    zero = "{00000000-0000-0000-0000-000000000000}"
+    assert zero in article[1].decode("ascii")
+    before = ezdxf_options.write_fixed_meta_data_for_testing
+    to_dxf(gear_drawing(article[0]))
+    assert ezdxf_options.write_fixed_meta_data_for_testing == before
+    own = ezdxf.new("R2000")
+    stream = io.StringIO()
+    own.write(stream)
+    assert own.header["$FINGERPRINTGUID"] != zero and zero not in stream.getvalue()
+
+
 def test_flattening_is_the_plain_recursive_halving() -> None:
     """The fast float flattening gives bit for bit the points of the readable Vec recursion
     (halve at t = 1/2 until the chord bound is within tolerance), on a gear's flanks and on
@@ -172,7 +190,21 @@ def test_flattening_is_the_plain_recursive_halving() -> None:
     import random
 
     from gearsvg.geometry import Cubic, Vec
-    from gearsvg.writers.dxf import MAX_DEPTH, _chord_bound, _split
+    from gearsvg.writers.dxf import MAX_DEPTH
+
+    def _split(c: Cubic) -> tuple[Cubic, Cubic]:  # de Casteljau at t = 1/2, in Vec arithmetic
+        p01 = (c.p0 + c.p1) * 0.5
+        p12 = (c.p1 + c.p2) * 0.5
+        p23 = (c.p2 + c.p3) * 0.5
+        p012 = (p01 + p12) * 0.5
+        p123 = (p12 + p23) * 0.5
+        mid = (p012 + p123) * 0.5
+        return Cubic(c.p0, p01, p012, mid), Cubic(mid, p123, p23, c.p3)
+
+    def _chord_bound(c: Cubic) -> float:  # how far the cubic strays from its chord, at most
+        d1 = c.p0 - c.p1 * 2.0 + c.p2
+        d2 = c.p1 - c.p2 * 2.0 + c.p3
+        return 6.0 * max(d1.norm(), d2.norm()) / 8.0
 
     def reference(c: Cubic, tol: float) -> list[Vec]:
         out: list[Vec] = []

@@ -59,30 +59,17 @@ class DxfOptions(NamedTuple):
     curves: str = "arcs"
 
 
-def _split(c: Cubic) -> tuple[Cubic, Cubic]:
-    p01 = (c.p0 + c.p1) * 0.5
-    p12 = (c.p1 + c.p2) * 0.5
-    p23 = (c.p2 + c.p3) * 0.5
-    p012 = (p01 + p12) * 0.5
-    p123 = (p12 + p23) * 0.5
-    mid = (p012 + p123) * 0.5
-    return Cubic(c.p0, p01, p012, mid), Cubic(mid, p123, p23, c.p3)
-
-
-def _chord_bound(c: Cubic) -> float:
-    d1 = c.p0 - c.p1 * 2.0 + c.p2
-    d2 = c.p1 - c.p2 * 2.0 + c.p3
-    return 6.0 * max(d1.norm(), d2.norm()) / 8.0
-
-
 def flatten_cubic(c: Cubic, tolerance_mm: float) -> list[Vec]:
     """Points B(t_k) from the start up to, not including, the end; chords within tolerance."""
     return [Vec(x, y) for x, y in _flatten_xy(c, tolerance_mm)]
 
 
 def _flatten_xy(c: Cubic, tolerance_mm: float) -> list[tuple[float, float]]:
-    """:func:`flatten_cubic` as (x, y) pairs: the same halving, the same floating-point
-    operations as :func:`_split` and :func:`_chord_bound`, on floats instead of Vecs."""
+    """:func:`flatten_cubic` as (x, y) pairs, on floats instead of Vecs.
+
+    A cubic is halved at t = 1/2 (de Casteljau) until its chord bound
+    6·max(|P0 − 2·P1 + P2|, |P1 − 2·P2 + P3|)/8 is within the tolerance, or MAX_DEPTH halvings.
+    """
     out: list[tuple[float, float]] = []
     append = out.append
     hypot = math.hypot
@@ -93,14 +80,14 @@ def _flatten_xy(c: Cubic, tolerance_mm: float) -> list[tuple[float, float]]:
         if depth >= MAX_DEPTH:
             append((x0, y0))
             return
-        # _chord_bound: |P0 − 2·P1 + P2| and |P1 − 2·P2 + P3|, as Vec arithmetic evaluates them.
+        # The chord bound: |P0 − 2·P1 + P2| and |P1 − 2·P2 + P3|, as Vec arithmetic evaluates them.
         bound = 6.0 * max(
             hypot(x0 - x1 * 2.0 + x2, y0 - y1 * 2.0 + y2), hypot(x1 - x2 * 2.0 + x3, y1 - y2 * 2.0 + y3)
         )
         if bound / 8.0 <= tolerance_mm:
             append((x0, y0))
             return
-        # _split: de Casteljau at t = 1/2.
+        # De Casteljau at t = 1/2.
         x01, y01 = (x0 + x1) * 0.5, (y0 + y1) * 0.5
         x12, y12 = (x1 + x2) * 0.5, (y1 + y2) * 0.5
         x23, y23 = (x2 + x3) * 0.5, (y2 + y3) * 0.5
@@ -160,7 +147,7 @@ def _arc_entity(arc: Arc, decimals: int) -> tuple[tuple[float, float], float, fl
     a = atan2(y − cy, x − cx), so it ends at them to within that rounding.  The entities
     before and after it end at the same points, written with as many decimals (:func:`_chain`).
     Solving the centre from rounded end points instead moves it by about √(2·r·δ) on a half
-    circle whose radius rounds by δ (issue 12: 5.3 µm for a 7.123448 mm bore).
+    circle whose radius rounds by δ (5.3 µm for a 7.123448 mm bore).
     """
     (x0, y0), (x1, y1) = (arc.start, arc.end) if arc.sweep > 0 else (arc.end, arc.start)
     cx, cy = arc.center
@@ -293,8 +280,6 @@ def to_dxf(drawing: Drawing, options: DxfOptions | None = None) -> bytes:
     """
     # Deferred: loading ezdxf costs ~0.3 s, which SVG runs should not pay.
     from ezdxf import options as ezdxf_options  # type: ignore[attr-defined]
-    from ezdxf.document import Drawing as DxfDocument
-    from ezdxf.enums import TextEntityAlignment
 
     options = options or DxfOptions()
     if options.version not in VERSIONS:
@@ -305,8 +290,25 @@ def to_dxf(drawing: Drawing, options: DxfOptions | None = None) -> bytes:
         raise ValueError("dxf-curves spline needs dxf-version R2000 or R2010: R12 has no SPLINE")
 
     # Fixed creation times and GUIDs, so that the same drawing gives the same bytes; set in
-    # code after import, so that a stray ezdxf.ini cannot turn it off.
+    # code after import, so that a stray ezdxf.ini cannot turn it off.  The option is
+    # ezdxf's, for the whole process: it is put back once this document is written, so that
+    # the caller's own documents keep their real times and GUIDs.
+    fixed = ezdxf_options.write_fixed_meta_data_for_testing
     ezdxf_options.write_fixed_meta_data_for_testing = True
+    try:
+        written, doc = _written(drawing, options)
+    finally:
+        ezdxf_options.write_fixed_meta_data_for_testing = fixed
+    # In the file's own code page ($DWGCODEPAGE, ANSI_1252 before R2007), other characters
+    # as \U+XXXX escapes: "φ" in a label is then read as φ, not as two Latin-1 letters.
+    return bytes(doc.encode(written))
+
+
+def _written(drawing: Drawing, options: DxfOptions) -> tuple[str, Any]:
+    """The DXF text of the drawing, and the ezdxf document (which encodes it)."""
+    from ezdxf.document import Drawing as DxfDocument
+    from ezdxf.enums import TextEntityAlignment
+
     # Drawing.new, not ezdxf.new: the latter sets units even for R12, where ezdxf logs that it
     # cannot write them.  For R12 they are added to the written text (_with_r12_units).
     doc = DxfDocument.new(VERSIONS[options.version])
@@ -371,6 +373,4 @@ def to_dxf(drawing: Drawing, options: DxfOptions | None = None) -> bytes:
     written = stream.getvalue()
     if options.version == "R12":
         written = _with_r12_units(written)
-    # In the file's own code page ($DWGCODEPAGE, ANSI_1252 before R2007), other characters
-    # as \U+XXXX escapes: "φ" in a label is then read as φ, not as two Latin-1 letters.
-    return bytes(doc.encode(written))
+    return written, doc
