@@ -29,7 +29,8 @@ class MarkCircle(NamedTuple):
 
 
 class MarkText(NamedTuple):
-    """A label that is drawn but never cut (layer ``MARK``), ``height`` in mm, left-aligned."""
+    """A label that is drawn but never cut (layer ``MARK``), ``height`` in mm, centred on
+    ``position`` along its baseline (SVG text-anchor middle, DXF TEXT aligned CENTER)."""
 
     position: Vec
     text: str

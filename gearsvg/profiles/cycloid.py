@@ -55,7 +55,7 @@ Where each number comes from
   centre at r_f/(1 − sin β_s), radius ρ_f = r_f·sin β_s/(1 − sin β_s).
 
 Not from any source (this module's own rules, documented where they are used): the exact
-epicycloid as an alternative addendum at the same height (the issue's), the split of a given
+epicycloid as an alternative addendum at the same height, the split of a given
 backlash, and a pinion's profile scaled to a leaf thickened or thinned by a given backlash.
 
 A wheel's default addendum form is the exact epicycloid ("exact"), at the standard's height
@@ -168,7 +168,7 @@ BS978_LEAVES = (6, 16)
 BS978_RATIOS = (3.0, 12.0)
 
 #: Default largest deviation of a fitted cubic flank from the exact curve: 0.05 µm per mm of
-#: module (the issue's).  Arcs and lines default to gearsvg.profiles.tooth.CURVE_TOLERANCE_MM.
+#: module (gearsvg's own choice).  Arcs and lines default to gearsvg.profiles.tooth.CURVE_TOLERANCE_MM.
 # --------------------------------------------------------------------------- the spec
 
 
