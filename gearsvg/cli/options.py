@@ -410,7 +410,7 @@ OPTIONS: dict[str, Opt] = {
             flag=True,
             help="Check every entry and list what would be written; write nothing.",
         ),
-        # --- other tooth systems (issue 15): cycloidal (BS 978-2) and lantern gears
+        # --- other tooth systems: cycloidal (BS 978-2) and lantern gears
         Opt(
             "profile",
             choices=("involute", "cycloidal", "lantern"),
@@ -508,7 +508,7 @@ def gear_options(f: F) -> F:
     )
 
 
-#: The tooth system and what the cycloidal and lantern systems need besides (issue 15).
+#: The tooth system and what the cycloidal and lantern systems need besides.
 profile_options = options("profile", "role", "addendum-form", "pin-diameter")
 
 
@@ -600,7 +600,7 @@ BACKLASH_DEFAULT = f"{DEFAULT_BACKLASH_PER_MODULE}·m"
 
 
 # --------------------------------------------------------------------------- cycloidal drives
-# Issue 16: the options of ``cycloidal`` and of ``info --pins``.  Lengths in mm, each checked
+# The options of ``cycloidal`` and of ``info --pins``.  Lengths in mm, each checked
 # against LIMITS[its name]; a default of None is the library's (gearsvg.parts.drive.DriveSpec),
 # which the help names.  (name, help, default as the help says it, required)
 DRIVE_LENGTHS = (
