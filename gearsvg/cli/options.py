@@ -595,7 +595,7 @@ BACKLASH_DEFAULT = f"{DEFAULT_BACKLASH_PER_MODULE}·m"
 
 
 # --------------------------------------------------------------------------- cycloidal drives
-# Issue 16: the options of ``cycloidal`` and of ``info --pins``.  Lengths in mm, each checked
+# The options of ``cycloidal`` and of ``info --pins``.  Lengths in mm, each checked
 # against LIMITS[its name]; a default of None is the library's (gearsvg.parts.drive.DriveSpec),
 # which the help names.  (name, help, default as the help says it, required)
 DRIVE_LENGTHS = (

@@ -9,6 +9,7 @@ from __future__ import annotations
 import math
 
 from gearsvg.geometry import (
+    ORIGIN,
     Arc,
     Contour,
     Drawing,
@@ -26,8 +27,6 @@ from gearsvg.parts.spec import GearSpec
 from gearsvg.profiles.registry import period_of, profile_holes
 
 __all__ = ["circle_contour", "gear_copies", "gear_drawing", "gear_marks", "gear_part", "toothed_contour"]
-
-ORIGIN = Vec(0.0, 0.0)
 
 
 def circle_contour(radius: float, center: Vec = ORIGIN, ccw: bool = True) -> Contour:

@@ -55,7 +55,7 @@ Where each number comes from
   centre at r_f/(1 − sin β_s), radius ρ_f = r_f·sin β_s/(1 − sin β_s).
 
 Not from any source (this module's own rules, documented where they are used): the exact
-epicycloid as an alternative addendum at the same height (the issue's), the split of a given
+epicycloid as an alternative addendum at the same height, the split of a given
 backlash, and a pinion's profile scaled to a leaf thickened or thinned by a given backlash.
 
 A wheel's default addendum form is the exact epicycloid ("exact"), at the standard's height
@@ -88,7 +88,7 @@ from functools import lru_cache
 from typing import ClassVar
 
 from gearsvg.errors import GeometryError
-from gearsvg.geometry import Arc, Line, Segment, Vec, polar
+from gearsvg.geometry import Arc, Line, Segment, Vec, mirrored_period, polar, short_arc
 from gearsvg.geometry.fitting import fit_exact
 from gearsvg.limits import check_range
 from gearsvg.numfmt import ROUNDING_SHARE, fmt_mm
@@ -102,19 +102,17 @@ from gearsvg.profiles.bs978 import (
     pointed_addendum_factor,
     standard_profile,
 )
+from gearsvg.profiles.curves import check_curve_form, check_float_tolerance, check_segment_budget
 from gearsvg.profiles.epicycloid import (
     DEGENERATE_FRACTION,
     TOLERANCE_PER_MODULE,
     Epicycloid,
     MirroredCurve,
-    assemble,
     curve_kind,
     estimate_chords,
     pointed_parameter,
     radius_parameter,
-    short_arc,
 )
-from gearsvg.profiles.involute_spec import CURVE_FORMS, check_float_tolerance, check_segment_budget
 from gearsvg.profiles.period import CurvePiece, Diameters, Period
 from gearsvg.profiles.tooth import CURVE_TOLERANCE_MM
 
@@ -135,7 +133,6 @@ __all__ = [
     "MirroredCurve",
     "PinionProfile",
     "addendum_factor",
-    "assemble",
     "centre_distance_mm",
     "curve_kind",
     "cycloid_pair",
@@ -148,11 +145,8 @@ __all__ = [
     "pointed_parameter",
     "radius_parameter",
     "recess_contact_ratio",
-    "short_arc",
     "standard_profile",
 ]
-
-ORIGIN = Vec(0.0, 0.0)
 
 #: Gear roles: the wheel drives, the pinion (of "leaves") is driven.
 ROLES = ("wheel", "pinion")
@@ -175,7 +169,7 @@ BS978_LEAVES = (6, 16)
 BS978_RATIOS = (3.0, 12.0)
 
 #: Default largest deviation of a fitted cubic flank from the exact curve: 0.05 µm per mm of
-#: module (the issue's).  Arcs and lines default to gearsvg.profiles.tooth.CURVE_TOLERANCE_MM.
+#: module (gearsvg's own choice).  Arcs and lines default to gearsvg.profiles.tooth.CURVE_TOLERANCE_MM.
 # --------------------------------------------------------------------------- the spec
 
 
@@ -243,8 +237,7 @@ class CycloidalSpec(Diameters):
                 raise ValueError(f"pinion profile {self.pinion_profile!r} is for a pinion, not a wheel")
             if self.pinion_profile not in ("A", "B", "C"):
                 raise ValueError(f"pinion profile {self.pinion_profile!r} is not one of A, B, C")
-        if self.curves not in CURVE_FORMS:
-            raise ValueError(f"curves {self.curves!r} is not one of {', '.join(CURVE_FORMS)}")
+        check_curve_form(self.curves)
         if self.backlash_mm is not None:
             check_range("backlash", self.backlash_mm)
         if self.tolerance_mm is not None:
@@ -652,7 +645,7 @@ def _period(spec: CycloidalSpec, d: float) -> Period:
                 half.append(short_arc(end, Vec(ra + d, 0.0), tip, d))
     for i in range(1, len(half)):
         half[i] = half[i].with_ends(half[i - 1].end, half[i].end)
-    segs, upper = assemble(half, spec.teeth, ra + d, tiny)
+    segs, upper = mirrored_period(half, 2.0 * math.pi / spec.teeth, ra + d, None, tiny)
     if spec.addendum_form == "exact":
         # H is the root round, the radial line, the k flank segments and perhaps a corner;
         # U holds them mirrored and reversed.
