@@ -1,4 +1,7 @@
-"""gearsvg: involute spur and ring gears as laser-ready SVG and DXF outlines.
+"""gearsvg: gears as laser-ready SVG and DXF outlines, from exact curves.
+
+Involute spur and ring gears, pairs, racks and planetary sets; BS 978 cycloidal clock wheels
+and pinions; lantern gears; and the discs and plates of a cycloidal drive.
 
 The library is a straight path of plain functions::
 

@@ -182,7 +182,7 @@ def labels(name: str) -> list[str]:
     p.add_argument("-m", type=float)
     p.add_argument("-z", type=int)
     p.add_argument("-a", type=float, default=20.0)
-    if ARGS[name][0] == "cycloidal":
+    if ARGS[name][0] == "cycloidal-drive":
         p.add_argument("--pins", type=int)
         p.add_argument("--pin-diameter", type=float)
         p.add_argument("--pin-circle", type=float)

@@ -1,4 +1,4 @@
-"""The cycloidal drive's animated preview (``gearsvg cycloidal --animate``), played in a real
+"""The cycloidal drive's animated preview (``gearsvg cycloidal-drive --animate``), played in a real
 browser as tests/test_browser.py plays the gears': the eccentric turns, the disc orbits on it
 and turns back at 1/(N−1), the output plate turns with it, the ring plate is held.  The drive's
 parts lie one on another, so each part's ink is counted where its still alone has ink, less
@@ -109,7 +109,7 @@ def drive_scene(name: str, pins: int, instants: tuple[float, ...]) -> Scene:
     return Scene(
         name=name,
         args=(
-            "cycloidal",
+            "cycloidal-drive",
             "--pins",
             str(pins),
             "--pin-diameter",

@@ -1,4 +1,4 @@
-"""``gearsvg cycloidal`` and ``gearsvg info --pins``, through click's CliRunner and a real
+"""``gearsvg cycloidal-drive`` and ``gearsvg info --pins``, through click's CliRunner and a real
 subprocess: the parts, the layout, the preview, the report and the refusals."""
 
 from __future__ import annotations
@@ -53,15 +53,15 @@ def test_motion_turns_the_disc_back_at_one_over_n_minus_one() -> None:
 
 
 @pytest.mark.parametrize("fmt", ["svg", "dxf"])
-def test_cycloidal_writes_the_parts(tmp_path: Path, fmt: str) -> None:
+def test_cycloidal_drive_writes_the_parts(tmp_path: Path, fmt: str) -> None:
     out = tmp_path / f"drive.{fmt}"
-    r = run("cycloidal", *DRIVE, "--kerf", "0.1", "-o", str(out))
+    r = run("cycloidal-drive", *DRIVE, "--kerf", "0.1", "-o", str(out))
     assert r.code == 0, r.err
     assert out.stat().st_size > 1000
 
 
 def test_the_preview_is_an_animated_svg() -> None:
-    r = run("cycloidal", *DRIVE, "--discs", "2", "--animate", "--rpm", "6")
+    r = run("cycloidal-drive", *DRIVE, "--discs", "2", "--animate", "--rpm", "6")
     assert r.code == 0, r.err
     assert r.data.count(b"<animateTransform") == 4  # eccentric, two discs, output
 
@@ -112,7 +112,7 @@ def test_refusals_are_one_line_and_write_nothing(
     # A DXF asked for goes to a .dxf name (--format dxf -o x.svg is its own usage error).
     out = tmp_path / ("drive.dxf" if "dxf" in args else "drive.svg")
     # An option given twice takes its last value: ``args`` override DRIVE's.
-    r = run("cycloidal", *DRIVE, *args, "-o", str(out))
+    r = run("cycloidal-drive", *DRIVE, *args, "-o", str(out))
     assert r.code == code, r.err
     assert message in r.err
     assert len(r.err.strip().splitlines()) == 1 and "Traceback" not in r.err
@@ -151,10 +151,10 @@ def test_a_real_subprocess(tmp_path: Path) -> None:
             timeout=60,
         )
 
-    ok = gearsvg("cycloidal", *DRIVE, "--part", "disc", "-o", "disc.dxf")
+    ok = gearsvg("cycloidal-drive", *DRIVE, "--part", "disc", "-o", "disc.dxf")
     assert ok.returncode == 0, ok.stderr
     assert b"LWPOLYLINE" in (tmp_path / "disc.dxf").read_bytes()
-    bad = gearsvg("cycloidal", *DRIVE, "--eccentricity", "3", "-o", "bad.svg")
+    bad = gearsvg("cycloidal-drive", *DRIVE, "--eccentricity", "3", "-o", "bad.svg")
     assert bad.returncode == 1
     assert bad.stderr.decode().startswith("Error: eccentricity 3 mm × 11 pins = 33 mm")
     assert "Traceback" not in bad.stderr.decode() and not (tmp_path / "bad.svg").exists()
@@ -202,7 +202,7 @@ def test_each_drive_refusal_exits_1_with_its_limit_and_writes_nothing(
     tmp_path: Path, args: tuple[str, ...], message: str, fmt: str
 ) -> None:
     out = tmp_path / f"drive.{fmt}"
-    r = run("cycloidal", *DRIVE, *args, "--format", fmt, "-o", str(out))
+    r = run("cycloidal-drive", *DRIVE, *args, "--format", fmt, "-o", str(out))
     assert r.code == 1, r.err
     assert message in r.err and r.err.startswith("Error: ")
     assert len(r.err.strip().splitlines()) == 1 and "Traceback" not in r.err
@@ -222,6 +222,6 @@ def test_each_drive_refusal_exits_1_with_its_limit_and_writes_nothing(
 )
 def test_a_drive_just_inside_each_limit_is_written(tmp_path: Path, args: tuple[str, ...]) -> None:
     out = tmp_path / "drive.svg"
-    r = run("cycloidal", *DRIVE, *args, "-o", str(out))
+    r = run("cycloidal-drive", *DRIVE, *args, "-o", str(out))
     assert r.code == 0, r.err
     assert out.stat().st_size > 1000

@@ -56,7 +56,7 @@ def outer(rings: list[LinearRing]) -> list[Polygon]:
     ],
 )
 def test_every_drive_file_is_cuttable(args: tuple[str, ...], parts: int) -> None:
-    r = run("cycloidal", *DRIVE, "--part", "all", *args, "--format", "svg", "-o", "-")
+    r = run("cycloidal-drive", *DRIVE, "--part", "all", *args, "--format", "svg", "-o", "-")
     assert r.code == 0, r.err
     rings = [LinearRing(o.points) for o in svg_outlines(r.data, 1e-4)]
     assert gaps(rings) > TOUCH_MM
@@ -114,7 +114,7 @@ def outline_errors(points: np.ndarray, offset: float) -> np.ndarray:
 
 
 def disc_points(args: tuple[str, ...], fmt: str) -> np.ndarray:
-    r = run("cycloidal", *DRIVE, "--part", "disc", *args, "--format", fmt, "-o", "-")
+    r = run("cycloidal-drive", *DRIVE, "--part", "disc", *args, "--format", fmt, "-o", "-")
     assert r.code == 0, r.err
     outlines = (svg_outlines if fmt == "svg" else dxf_outlines)(r.data, 1e-3)
     return max(outlines, key=lambda o: np.ptp(o.points[:, 0])).points
@@ -143,7 +143,7 @@ def test_the_disc_as_read_back_lies_within_its_tolerance(args: tuple[str, ...], 
 def test_the_measure_can_fail() -> None:
     """A disc drawn for pins 0.01 mm thicker lies 5 µm off: far beyond 1 nm."""
     r = run(
-        "cycloidal",
+        "cycloidal-drive",
         *DRIVE[:2],
         "--pin-diameter",
         "5.01",

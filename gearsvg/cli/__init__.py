@@ -1,12 +1,12 @@
 """The ``gearsvg`` command line: a thin click layer over the library.
 
-Each drawing command (gear, pair, planetary, rack) checks its options and returns a
-:class:`Job`: the resolved output and a plain function that builds the parts, writes them
-and returns the file's bytes.  The command then writes those bytes atomically; ``batch``
-(gearsvg.cli.batch) checks every entry's job before it runs any.  Errors are one line on standard
-error, with no traceback: exit status 2 for a usage error (a value out of range, options that
-contradict each other), 1 for geometry that cannot be built or an output that cannot be
-written.  Warnings go to standard error too.
+Each drawing command (gear, pair, planetary, rack, cycloidal-drive) checks its options and
+returns a :class:`~gearsvg.cli.jobs.Job`: the resolved output and a plain function that builds
+the parts, writes them and returns the file's bytes.  The command then writes those bytes
+atomically; ``batch`` (gearsvg.cli.batch) checks every entry's job before it runs any.  Errors
+are one line on standard error, with no traceback: exit status 2 for a usage error (a value out
+of range, options that contradict each other), 1 for geometry that cannot be built or an output
+that cannot be written.  Warnings go to standard error too.
 
 Anything else that goes wrong is one line too: an unexpected exception is reported as an
 internal error (exit status 1), running out of memory likewise, Ctrl-C as "interrupted" (130)
@@ -15,31 +15,45 @@ file: outputs are written last, atomically (gearsvg.fileio.write_atomic).
 
 The package: this module (the group, :func:`main` and the signals), ``options`` (every
 option, declared once), ``jobs`` (Output, Job, the atomic write, warnings) and one module per
-command family: ``draw`` (gear, pair, planetary, rack), ``info``, ``accuracy`` and ``batch``.
+command family: ``draw`` (gear, pair, planetary, rack), ``drive`` (cycloidal-drive), ``info``,
+``accuracy`` and ``batch``.
 
-Start-up matters (gearsvg runs from makefiles, dozens of times a build), so these modules
-import only click and the small tables they need; the geometry, the writers, json and
-each writer's library are imported where they are used.
+Start-up matters (gearsvg runs from makefiles, dozens of times a build): the group names its
+commands by where they live (:data:`COMMANDS`) and imports a command's module only when that
+command runs, or when ``--help`` lists them all; the command modules import only click and
+the small tables they need, and the geometry, the writers, json and each writer's library are
+imported where they are used.
 """
 
 from __future__ import annotations
 
 import gc
+import importlib
 import signal
 import sys
-from typing import Any, NoReturn
+from collections.abc import Iterator, Mapping, MutableMapping
+from typing import TYPE_CHECKING, Any, NoReturn
 
 import click
 
 from gearsvg import __version__
-from gearsvg.cli.accuracy import accuracy
-from gearsvg.cli.batch import KINDS as BATCH_KINDS
-from gearsvg.cli.batch import batch
-from gearsvg.cli.draw import gear, pair, planetary, rack
-from gearsvg.cli.drive import cycloidal
-from gearsvg.cli.info import info
 
-__all__ = ["BATCH_KINDS", "EXIT_INTERRUPTED", "Terminated", "cli", "main"]
+if TYPE_CHECKING:
+    from gearsvg.cli.batch import KINDS as BATCH_KINDS
+
+__all__ = ["BATCH_KINDS", "COMMANDS", "EXIT_INTERRUPTED", "LazyCommands", "Terminated", "cli", "main"]
+
+#: Every command, by its name, as "module:attribute" (``--help`` lists them sorted by name).
+COMMANDS = {
+    "gear": "gearsvg.cli.draw:gear",
+    "pair": "gearsvg.cli.draw:pair",
+    "info": "gearsvg.cli.info:info",
+    "accuracy": "gearsvg.cli.accuracy:accuracy",
+    "rack": "gearsvg.cli.draw:rack",
+    "planetary": "gearsvg.cli.draw:planetary",
+    "batch": "gearsvg.cli.batch:batch",
+    "cycloidal-drive": "gearsvg.cli.drive:cycloidal_drive",
+}
 
 #: Exit status of a run stopped by Ctrl-C (128 + SIGINT), as shells report it.
 EXIT_INTERRUPTED = 130
@@ -90,12 +104,60 @@ def _unexpected(e: BaseException) -> click.ClickException:
     )
 
 
+class LazyCommands(MutableMapping[str, click.Command]):
+    """A group's commands by name, each imported from its "module:attribute" when first looked up.
+
+    Listing the names imports nothing; looking one up (click's ``get_command``, or
+    ``cli.commands[name]``) imports its module once.  A command added with ``add_command`` is
+    kept as it is.  (click's documentation makes a lazy group the same way, by overriding
+    ``list_commands`` and ``get_command``; holding the laziness in the mapping keeps
+    ``Group.commands`` complete for whoever reads it.)
+    """
+
+    def __init__(self, where: Mapping[str, str]) -> None:
+        self._where = dict(where)
+        self._loaded: dict[str, click.Command] = {}
+
+    def __getitem__(self, name: str) -> click.Command:
+        if name not in self._loaded:
+            module, _, attribute = self._where[name].partition(":")
+            command = getattr(importlib.import_module(module), attribute)
+            if not isinstance(command, click.Command):
+                raise TypeError(f"{self._where[name]} is not a click command")
+            self._loaded[name] = command
+        return self._loaded[name]
+
+    def __setitem__(self, name: str, command: click.Command) -> None:
+        self._where.pop(name, None)
+        self._loaded[name] = command
+
+    def __delitem__(self, name: str) -> None:
+        if name not in self._where and name not in self._loaded:
+            raise KeyError(name)
+        self._where.pop(name, None)
+        self._loaded.pop(name, None)
+
+    def __iter__(self) -> Iterator[str]:
+        return iter({**dict.fromkeys(self._where), **dict.fromkeys(self._loaded)})
+
+    def __len__(self) -> int:
+        return len(self._where.keys() | self._loaded.keys())
+
+    def __contains__(self, name: object) -> bool:
+        return name in self._where or name in self._loaded
+
+
 class GearsvgGroup(click.Group):
     """A click group whose errors are a single line: ``Error: <what> <allowed range>``.
 
     Usage errors keep click's exit status 2 and geometry and output errors 1; an unexpected
     exception, running out of memory and an interrupt are one line as well, never a traceback.
+    Its commands are loaded lazily (:class:`LazyCommands`), so that a run imports only its own.
     """
+
+    def __init__(self, *args: Any, lazy_commands: Mapping[str, str] | None = None, **kwargs: Any) -> None:
+        super().__init__(*args, **kwargs)
+        self.commands = LazyCommands(lazy_commands or {})
 
     def invoke(self, ctx: click.Context) -> Any:
         try:
@@ -131,23 +193,37 @@ def _report(message: str, code: int) -> NoReturn:
         sys.exit(code)
 
 
-@click.group(cls=GearsvgGroup, context_settings={"help_option_names": ["-h", "--help"]})
+@click.group(
+    cls=GearsvgGroup,
+    lazy_commands=COMMANDS,
+    context_settings={"help_option_names": ["-h", "--help"]},
+)
 @click.version_option(__version__, "-V", "--version", prog_name="gearsvg")
 def cli() -> None:
-    """Involute spur and ring gears as laser-ready SVG and DXF outlines.
+    """Gears as laser-ready SVG and DXF outlines, from exact curves.
+
+    Involute spur and ring gears, pairs, racks and planetary sets; BS 978 cycloidal clock
+    wheels and pinions (--profile cycloidal); lantern gears (--profile lantern); and the discs
+    and plates of a cycloidal drive (cycloidal-drive).
 
     \b
     Examples:
       gearsvg gear -m 3 -z 17 -a 25 -o gear.svg
       gearsvg pair -m 5 -z 24 --mate 52 --plate -o pair.svg
+      gearsvg gear -m 0.8 -z 60 --mate 8 --profile cycloidal -o wheel.svg
+      gearsvg cycloidal-drive --pins 11 --pin-diameter 5 --pin-circle 60 --eccentricity 1.5 -o drive.svg
       gearsvg info -m 3 -z 17 -a 25
       gearsvg accuracy -m 3 -z 17 -a 25 --fit higuchi
     """
 
 
-for _command in (gear, pair, info, accuracy, rack, planetary, batch):
-    cli.add_command(_command)
-cli.add_command(cycloidal)
+def __getattr__(name: str) -> Any:
+    # BATCH_KINDS lives with batch, which imports the drawing commands: loaded when asked for.
+    if name == "BATCH_KINDS":
+        from gearsvg.cli.batch import KINDS
+
+        return KINDS
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
 
 
 def _terminate(signum: int, frame: object) -> None:

@@ -1,21 +1,20 @@
-"""``gearsvg cycloidal``: a cycloidal drive's parts; and ``info --pins``, its report.
+"""``gearsvg cycloidal-drive``: a cycloidal drive's parts; and ``info --pins``, its report.
 
 The command checks its options and returns a :class:`~gearsvg.cli.jobs.Job`, as the drawing
 commands of gearsvg.cli.draw do.  :func:`or_a_drive` is ``info``'s decorator: with --pins
 ``info`` prints the drive's report (gearsvg.profiles.disc.drive_report) instead of a gear's
-dimensions.
+dimensions.  (The drive is named apart from ``--profile cycloidal``, BS 978's clock wheels.)
 """
 
 from __future__ import annotations
 
-import functools
 from collections.abc import Callable
 from typing import TYPE_CHECKING, Any, TypeVar
 
 import click
 from click.core import ParameterSource
 
-from gearsvg.cli.jobs import DrawingCommand, Job, check_animate, library, take_output
+from gearsvg.cli.jobs import DrawingCommand, Job, Output, check_animate, library
 from gearsvg.cli.options import (
     DRIVE_INFO_OPTIONS,
     OPTIONS,
@@ -31,25 +30,6 @@ if TYPE_CHECKING:
     from gearsvg.profiles.disc import DiscSpec
 
 F = TypeVar("F", bound=Callable[..., Any])
-
-#: The keywords of the disc's options (DiscSpec's fields).
-DISC_KEYS = ("pins", "pin_diameter_mm", "pin_circle_mm", "eccentricity_mm", "clearance_mm")
-
-#: The keywords of the rest of the drive's options (DriveSpec's fields); None: its default.
-DRIVE_KEYS = (
-    "discs",
-    "output_holes",
-    "output_pin_diameter_mm",
-    "output_circle_mm",
-    "bore_mm",
-    "input_bore_mm",
-    "mounting_holes",
-    "mounting_hole_diameter_mm",
-    "mounting_circle_mm",
-    "ring_diameter_mm",
-    "output_plate_mm",
-    "output_bore_mm",
-)
 
 
 def drive_output_options(f: F) -> F:
@@ -80,46 +60,60 @@ def drive_output_options(f: F) -> F:
 
 def made_option(name: str, **changes: Any) -> click.Option:
     """The click.Option that ``option(name, **changes)`` adds to a command."""
-
-    def probe() -> None:
-        pass
-
-    option(name, **changes)(probe)
-    made: click.Option = probe.__click_params__[0]  # type: ignore[attr-defined]
+    probe = click.command()(option(name, **changes)(lambda: None))
+    (made,) = probe.params
+    assert isinstance(made, click.Option)
     return made
 
 
-def build_disc(kw: dict[str, Any]) -> DiscSpec:
-    """A DiscSpec from the disc's options (popped from ``kw``) and ``kw``'s drawing fields."""
+def build_disc(
+    *,
+    pins: int,
+    pin_diameter_mm: float,
+    pin_circle_mm: float,
+    eccentricity_mm: float,
+    clearance_mm: float | None = None,
+    tolerance_mm: float | None = None,
+    curves: str | None = None,
+) -> DiscSpec:
+    """A DiscSpec from the disc's options and how it is drawn (None: the spec's default)."""
     from gearsvg.profiles.disc import DiscSpec
 
-    given = {k: v for k in DISC_KEYS if (v := kw.pop(k)) is not None}
-    drawing = {k: kw.pop(k) for k in ("tolerance_mm", "curves") if k in kw}
-    spec: DiscSpec = library(lambda: DiscSpec(**given, **drawing), usage=True)
+    fields: dict[str, Any] = {
+        "pins": pins,
+        "pin_diameter_mm": pin_diameter_mm,
+        "pin_circle_mm": pin_circle_mm,
+        "eccentricity_mm": eccentricity_mm,
+        "clearance_mm": clearance_mm,
+        "tolerance_mm": tolerance_mm,
+        "curves": curves,
+    }
+    given = {k: v for k, v in fields.items() if v is not None}
+    spec: DiscSpec = library(lambda: DiscSpec(**given), usage=True)
     return spec
 
 
-def build_drive(kw: dict[str, Any]) -> DriveSpec:
-    """A DriveSpec from the drive's options (popped from ``kw``)."""
+def build_drive(disc: DiscSpec, **options: Any) -> DriveSpec:
+    """A DriveSpec of ``disc`` and the drive's options (DriveSpec's fields; None: its default)."""
     from gearsvg.parts.drive import DriveSpec
 
-    disc = build_disc(kw)
-    given = {k: v for k in DRIVE_KEYS if (v := kw.pop(k)) is not None}
+    given = {k: v for k, v in options.items() if v is not None}
     spec: DriveSpec = library(lambda: DriveSpec(disc, **given), usage=True)
     return spec
 
 
 @click.command(
+    "cycloidal-drive",
     cls=DrawingCommand,
     epilog="""\b
 Examples:
-  gearsvg cycloidal --pins 11 --pin-diameter 5 --pin-circle 60 --eccentricity 1.5 -o drive.svg
-  gearsvg cycloidal --pins 21 --pin-diameter 5 --pin-circle 80 --eccentricity 1 --discs 2 -o drive.dxf
-  gearsvg cycloidal --pins 11 --pin-diameter 5 --pin-circle 60 --eccentricity 1.5 --part disc -o disc.dxf
-  gearsvg cycloidal --pins 11 --pin-diameter 5 --pin-circle 60 --eccentricity 1.5 --sheet 300x200 -o cut.svg
-  gearsvg cycloidal --pins 11 --pin-diameter 5 --pin-circle 60 --eccentricity 1.5 --animate -o preview.svg
+  gearsvg cycloidal-drive --pins 11 --pin-diameter 5 --pin-circle 60 --eccentricity 1.5 -o drive.svg
+  gearsvg cycloidal-drive --pins 21 --pin-diameter 5 --pin-circle 80 --eccentricity 1 --discs 2 -o drive.dxf
+  gearsvg cycloidal-drive --pins 11 --pin-diameter 5 --pin-circle 60 --eccentricity 1.5 --part disc -o disc.dxf
+  gearsvg cycloidal-drive --pins 11 --pin-diameter 5 --pin-circle 60 --eccentricity 1.5 --sheet 300x200 -o cut.svg
+  gearsvg cycloidal-drive --pins 11 --pin-diameter 5 --pin-circle 60 --eccentricity 1.5 --animate -o preview.svg
   gearsvg info --pins 11 --pin-diameter 5 --pin-circle 60 --eccentricity 1.5
-""",
+""",  # noqa: E501 - the examples are whole command lines
 )
 @disc_options
 @drive_options
@@ -139,17 +133,95 @@ Examples:
     "rolling circle E·(N−1)), centre cross and label.",
 )
 @drive_output_options
-def cycloidal(part: str, animate: bool, rpm: float, kerf_mm: float, marks: bool, **kw: Any) -> Job:
+def cycloidal_drive(
+    *,
+    # The disc and its ring of pins.
+    pins: int,
+    pin_diameter_mm: float,
+    pin_circle_mm: float,
+    eccentricity_mm: float,
+    clearance_mm: float | None,
+    # The rest of the drive (None: DriveSpec's default).
+    discs: int,
+    output_holes: int | None,
+    output_pin_diameter_mm: float | None,
+    output_circle_mm: float | None,
+    mounting_holes: int | None,
+    mounting_hole_diameter_mm: float | None,
+    mounting_circle_mm: float | None,
+    input_bore_mm: float | None,
+    ring_diameter_mm: float | None,
+    output_plate_mm: float | None,
+    output_bore_mm: float | None,
+    bore_mm: float | None,
+    # What is drawn.
+    part: str,
+    animate: bool,
+    rpm: float,
+    kerf_mm: float,
+    marks: bool,
+    # Where and how it is written.
+    output: str | None,
+    fmt_opt: str | None,
+    tolerance_mm: float | None,
+    precision: int | None,
+    stroke: str,
+    stroke_width_mm: float,
+    mark_color: str,
+    chord_tolerance_mm: float | None,
+    dxf_version: str,
+    dxf_curves: str,
+    sheet: tuple[float, float] | None,
+    margin: float | None,
+    units: str,
+) -> Job:
     """Draw a cycloidal drive's disc (or two), pin-ring plate and output plate.
 
     N pins on the pin circle, a disc of N−1 lobes on an eccentric, K output pins in holes
     d + 2E wide: the output turns N−1 times slower than the input, the other way round.
     """
-    out = take_output(kw)
+    out = Output(
+        output=output,
+        fmt_opt=fmt_opt,
+        tolerance_mm=tolerance_mm,
+        precision=precision,
+        stroke=stroke,
+        stroke_width_mm=stroke_width_mm,
+        mark_color=mark_color,
+        chord_tolerance_mm=chord_tolerance_mm,
+        dxf_version=dxf_version,
+        dxf_curves=dxf_curves,
+        units=units,
+        sheet=sheet,
+        margin=margin,
+    )
     check_animate(out, animate)
     if animate and part != "all":
         raise click.UsageError("--animate shows the whole drive turning: --part applies to drawings")
-    spec = build_drive(kw)
+    disc = build_disc(
+        pins=pins,
+        pin_diameter_mm=pin_diameter_mm,
+        pin_circle_mm=pin_circle_mm,
+        eccentricity_mm=eccentricity_mm,
+        clearance_mm=clearance_mm,
+        tolerance_mm=out.tolerance_mm,
+        curves=out.curves,
+    )
+    spec = build_drive(
+        disc,
+        discs=discs,
+        output_holes=output_holes,
+        output_pin_diameter_mm=output_pin_diameter_mm,
+        output_circle_mm=output_circle_mm,
+        bore_mm=bore_mm,
+        input_bore_mm=input_bore_mm,
+        mounting_holes=mounting_holes,
+        mounting_hole_diameter_mm=mounting_hole_diameter_mm,
+        mounting_circle_mm=mounting_circle_mm,
+        ring_diameter_mm=ring_diameter_mm,
+        output_plate_mm=output_plate_mm,
+        output_bore_mm=output_bore_mm,
+    )
 
     def make() -> bytes:
         from gearsvg.assembly.drive import drive_motion, drive_selection
@@ -180,14 +252,13 @@ DRIVE_LABELS = {
 UNITS = {"_mm": " mm", "_deg": "°"}
 
 
-def drive_info(kw: dict[str, Any], as_json: bool) -> None:
+def drive_info(disc: DiscSpec, as_json: bool) -> None:
     """Print the drive's report: a table, or JSON whose keys carry their units."""
     import json
 
     from gearsvg.profiles.disc import drive_report
 
-    spec = build_disc(kw)
-    rep = drive_report(spec)._asdict()
+    rep = drive_report(disc)._asdict()
     if as_json:
         doc = {k: quantize(v, 6) if isinstance(v, float) else v for k, v in rep.items()}
         click.echo(json.dumps(doc, indent=2))
@@ -208,49 +279,72 @@ def _flag(ctx: click.Context, name: str) -> str:
     return next(o for o in param.opts if o.startswith("--"))
 
 
-def or_a_drive(f: F) -> F:
-    """``info``'s decorator (outermost): with --pins, report a cycloidal drive instead of a gear.
+#: The options that only a drive's report takes, by their keywords (--pin-diameter is a
+#: lantern gear's too, and so the gear command's own).
+DRIVE_ONLY = ("pins", "pin_circle_mm", "eccentricity_mm", "clearance_mm")
+
+
+def or_a_drive(command: click.Command) -> click.Command:
+    """``info``'s decorator (above ``@click.command``): with --pins, report a cycloidal drive
+    instead of a gear.
 
     It adds the disc's options, optional here and last in ``--help``, and makes ``-z`` optional
     too: without --pins a gear needs -z (and none of the drive's options); with --pins a drive
     needs --pin-diameter, --pin-circle and --eccentricity (and none of the gear's options but
     --json).
     """
-    keys = [OPTIONS[n].dest or n for n in DRIVE_INFO_OPTIONS]
+    gear_report = command.callback
+    assert gear_report is not None
+    names = {p.name for p in command.params}
 
-    @functools.wraps(f)
-    def dispatch(**kw: Any) -> Any:
+    def report(
+        *,
+        pins: int | None,
+        pin_circle_mm: float | None,
+        eccentricity_mm: float | None,
+        clearance_mm: float | None,
+        **gear: Any,
+    ) -> Any:
         ctx = click.get_current_context()
-        drive = {k: kw.pop(k) for k in keys}
-        if drive["pins"] is None:
-            # --pin-diameter is a lantern's too: without --pins it stays the gear's.
-            kw["pin_diameter_mm"] = drive["pin_diameter_mm"]
-            extra = [k for k in keys if k != "pin_diameter_mm" and _given(ctx, k)]
+        if pins is None:
+            extra = [k for k in DRIVE_ONLY if _given(ctx, k)]
             if extra:
                 raise click.UsageError(f"{_flag(ctx, extra[0])} describes a cycloidal drive: give --pins too")
-            if kw["teeth"] is None:
+            if gear["teeth"] is None:
                 raise click.UsageError("Missing option '-z' / '--teeth' (or --pins, for a cycloidal drive)")
-            return f(**kw)
-        gear = [k for k in kw if k != "as_json" and _given(ctx, k)]
-        if gear:
-            raise click.UsageError(f"{_flag(ctx, gear[0])} describes a gear: it does not go with --pins")
-        for k in keys[1:4]:
-            if drive[k] is None:
+            return gear_report(**gear)
+        given = [k for k in gear if k not in ("as_json", "pin_diameter_mm") and _given(ctx, k)]
+        if given:
+            raise click.UsageError(f"{_flag(ctx, given[0])} describes a gear: it does not go with --pins")
+        needed = {
+            "pin_diameter_mm": gear["pin_diameter_mm"],
+            "pin_circle_mm": pin_circle_mm,
+            "eccentricity_mm": eccentricity_mm,
+        }
+        for k, v in needed.items():
+            if v is None:
                 raise click.UsageError(f"Missing option {_flag(ctx, k)} (a drive of --pins needs it)")
-        drive_info(drive, kw["as_json"])
+        disc = build_disc(
+            pins=pins,
+            pin_diameter_mm=needed["pin_diameter_mm"],
+            pin_circle_mm=needed["pin_circle_mm"],
+            eccentricity_mm=needed["eccentricity_mm"],
+            clearance_mm=clearance_mm,
+        )
+        drive_info(disc, gear["as_json"])
         return None
 
-    params: list[click.Parameter] = dispatch.__click_params__  # type: ignore[attr-defined]
-    for i, p in enumerate(params):
-        if p.name == "teeth":
-            params[i] = made_option(
-                "teeth", required=False, help="Number of teeth z; or --pins, for a drive."
-            )
-    # Added first, shown last (click lists the decorators' options from the top).
-    help_ = {"pins": "Instead of a gear: a cycloidal drive of N ring pins (its report)."}
-    params[:0] = [
-        made_option(n, required=False, **({"help": help_[n]} if n in help_ else {}))
-        for n in reversed(DRIVE_INFO_OPTIONS)
-        if n not in {p.name.replace("_mm", "").replace("_", "-") for p in params if p.name}
+    command.callback = report
+    command.params = [
+        made_option("teeth", required=False, help="Number of teeth z; or --pins, for a drive.")
+        if p.name == "teeth"
+        else p
+        for p in command.params
     ]
-    return dispatch  # type: ignore[return-value]
+    help_ = {"pins": "Instead of a gear: a cycloidal drive of N ring pins (its report)."}
+    command.params += [
+        made_option(n, required=False, **({"help": help_[n]} if n in help_ else {}))
+        for n in DRIVE_INFO_OPTIONS
+        if (OPTIONS[n].dest or n) not in names
+    ]
+    return command

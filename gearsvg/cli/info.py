@@ -107,6 +107,7 @@ def _json_value(v: float | int | str) -> float | int | str:
     return quantize(v, 6) if isinstance(v, float) else v
 
 
+@or_a_drive
 @click.command(
     epilog="""\b
 Examples:
@@ -117,7 +118,6 @@ Examples:
   gearsvg info --pins 11 --pin-diameter 5 --pin-circle 60 --eccentricity 1.5
 """
 )
-@or_a_drive
 @gear_options
 @option(
     "backlash",
