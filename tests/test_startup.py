@@ -2,13 +2,15 @@
 
 gearsvg runs from makefiles, dozens of times a build; ``import ezdxf`` alone costs about
 0.3 s (it loads numpy) and ``import svgwrite`` about 0.06 s.  So an SVG run must not load
-ezdxf or numpy, and --help or --version neither writer.  (How long start-up takes is for
+ezdxf or numpy, and --help or --version neither writer.  A run loads only its own command's
+module, and a gear only the tooth system it draws.  (How long start-up takes is for
 benchmarks/run.py, not for the tests.)
 """
 
 from __future__ import annotations
 
 import json
+import shlex
 import subprocess
 import sys
 from pathlib import Path
@@ -61,6 +63,86 @@ def test_an_svg_run_loads_neither_ezdxf_nor_numpy(tmp_path: Path) -> None:
     assert not loaded(mods, "ezdxf")
     assert not loaded(mods, "numpy")
     assert "gearsvg.writers.dxf" not in mods
+
+
+#: What ``gearsvg gear -m 3 -z 17 -o g.svg`` must not load: the other commands, the other tooth
+#: systems (those not written yet included, by the names they are to have), the DXF writer and
+#: its libraries.
+NOT_FOR_AN_SVG_GEAR = (
+    "gearsvg.cli.info",
+    "gearsvg.cli.accuracy",
+    "gearsvg.cli.batch",
+    "gearsvg.cli.drive",
+    "gearsvg.profiles.cycloid",
+    "gearsvg.profiles.lantern",
+    "gearsvg.profiles.disc",
+    "gearsvg.profiles.epicycloid",
+    "gearsvg.profiles.bs978",
+    "gearsvg.writers.dxf",
+    "ezdxf",
+    "numpy",
+)
+
+
+@pytest.fixture(scope="module")
+def svg_gear_modules(tmp_path_factory: pytest.TempPathFactory) -> set[str]:
+    tmp_path = tmp_path_factory.mktemp("svg-gear")
+    mods = modules_after(tmp_path, "gear", "-m", "3", "-z", "17", "-o", "g.svg")
+    assert (tmp_path / "g.svg").read_bytes().startswith(b"<?xml")
+    return mods
+
+
+def test_an_svg_gear_loads_what_it_draws_with(svg_gear_modules: set[str]) -> None:
+    """The check below can fail: these are loaded."""
+    for module in ("gearsvg.cli.draw", "gearsvg.profiles.involute", "gearsvg.writers.svg", "svgwrite"):
+        assert module in svg_gear_modules, module
+
+
+@pytest.mark.parametrize("module", NOT_FOR_AN_SVG_GEAR, ids=NOT_FOR_AN_SVG_GEAR)
+def test_an_svg_gear_loads_nothing_else(svg_gear_modules: set[str], module: str) -> None:
+    assert not loaded(svg_gear_modules, module)
+
+
+def test_a_drive_loads_no_other_command(tmp_path: Path) -> None:
+    drive = shlex.split("--pins 11 --pin-diameter 5 --pin-circle 60 --eccentricity 1.5 -o d.svg")
+    mods = modules_after(tmp_path, "cycloidal-drive", *drive)
+    assert "gearsvg.cli.drive" in mods
+    for module in ("gearsvg.cli.draw", "gearsvg.cli.info", "gearsvg.cli.accuracy", "gearsvg.cli.batch"):
+        assert module not in mods, module
+
+
+def test_importing_the_cli_loads_no_command(tmp_path: Path) -> None:
+    """``from gearsvg.cli import cli`` loads no command until one is looked up; then each one
+    that ``--help`` lists is there, and BATCH_KINDS comes from batch."""
+    code = (
+        "import json, sys\n"
+        "from gearsvg.cli import COMMANDS, cli\n"
+        "light = sorted(m for m in sys.modules if m.startswith('gearsvg.cli.'))\n"
+        "assert sorted(cli.commands) == sorted(COMMANDS), sorted(cli.commands)\n"
+        "assert all(cli.commands[n].name == n for n in COMMANDS)\n"
+        "from gearsvg.cli import BATCH_KINDS\n"
+        "assert BATCH_KINDS == ('gear', 'pair', 'planetary', 'rack'), BATCH_KINDS\n"
+        "json.dump({'code': 0, 'modules': light}, open(sys.argv[1], 'w'))\n"
+    )
+    assert not modules_after(tmp_path, code=code)
+
+
+def test_help_lists_every_command(tmp_path: Path) -> None:
+    from gearsvg.cli import COMMANDS
+
+    r = subprocess.run(
+        [sys.executable, "-m", "gearsvg", "--help"],
+        cwd=tmp_path,
+        env=subprocess_env(),
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
+    assert r.returncode == 0, r.stderr
+    lines = r.stdout.split("Commands:", 1)[1].splitlines()
+    listed = {line.split()[0]: line.split(None, 1)[1] for line in lines if line.strip()}
+    assert sorted(listed) == sorted(COMMANDS)
+    assert listed["cycloidal-drive"].startswith("Draw a cycloidal drive's")
 
 
 def test_a_dxf_run_loads_ezdxf(tmp_path: Path) -> None:
