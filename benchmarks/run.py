@@ -8,12 +8,17 @@ Every measurement is the wall time of a fresh ``python -m gearsvg ...`` process 
 checkout's gearsvg, first on PYTHONPATH), the median of several runs.  Each start-up time
 stands beside its floor, measured in the same rounds (the runs interleave, so that a busy
 machine slows both alike): the time of ``python -c "import click, svgwrite"`` or
-``python -c "import click, ezdxf"``, which no run of the command can beat.  A warm-up run
-first writes the bytecode caches, as installing the package does.
+``python -c "import click, ezdxf"``, the libraries' own start-up.  (A DXF run can beat its
+floor: gearsvg pauses the garbage collector while it works and freezes it before the exit, so
+that neither walks every object that importing ezdxf made.)  A warm-up run first writes the
+bytecode caches, as installing the package does.
 
 It prints a Markdown table, with PASS or MISS against each target, and the machine:
 
-* the SVG and the DXF of a 17-tooth gear, against their floors (target: at most 1.3 × floor);
+* the SVG and the DXF of a 17-tooth gear, against their floors (targets: the SVG at most 1.1 ×
+  its floor, the DXF at most 0.8 × its floor);
+* gearsvg's own import time in those two runs: the self times that ``python -X importtime``
+  reports for the ``gearsvg`` modules, summed (median of interleaved runs), and their count;
 * the marginal time of one more 17-tooth gear, written as SVG and as DXF, in a ``batch`` of
   100 (target: 5 ms), and the SVG and DXF halves of it;
 * the time against tooth count (10 to 10000), the marginal time per tooth, and whether it
@@ -40,8 +45,10 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
 
-#: Targets of issue 7.
-STARTUP_RATIO = 1.3
+#: Start-up targets, as a run's median over its floor's: an SVG run adds at most a tenth to
+#: importing click and svgwrite; a DXF run stays under importing click and ezdxf (it needs only
+#: part of ezdxf, and skips the collector's walks of what the import made).
+STARTUP_RATIO = {"svg": 1.1, "dxf": 0.8}
 BATCH_MARGINAL_S = 0.005
 BIG_TEETH = 10000
 BIG_SECONDS = 1.0
@@ -79,6 +86,27 @@ def run_once(cmd: Sequence[str], cwd: Path) -> tuple[float, int]:
     # ru_maxrss is in KiB on Linux, in bytes on macOS.
     rss = usage.ru_maxrss // 1024 if sys.platform == "darwin" else usage.ru_maxrss
     return wall, rss
+
+
+def import_time(cmd: Sequence[str], cwd: Path, package: str = "gearsvg") -> tuple[float, int]:
+    """(seconds, modules) that ``package``'s own modules took to import in one run of ``cmd``
+    under ``python -X importtime``: the sum of their self times (imports inside functions
+    included, since each is reported when it happens)."""
+    proc = subprocess.run(
+        [cmd[0], "-X", "importtime", *cmd[1:]], cwd=cwd, env=ENV, capture_output=True, text=True
+    )
+    if proc.returncode != 0:
+        raise SystemExit(f"benchmark command failed ({proc.returncode}): {' '.join(cmd)}\n{proc.stderr}")
+    total_us, count = 0, 0
+    for line in proc.stderr.splitlines():
+        # "import time:       412 |        958 |   gearsvg.cli"
+        if not line.startswith("import time:") or "|" not in line:
+            continue
+        self_us, _, name = (field.strip() for field in line[len("import time:") :].split("|"))
+        if self_us.isdigit() and (name == package or name.startswith(package + ".")):
+            total_us += int(self_us)
+            count += 1
+    return total_us / 1e6, count
 
 
 def medians(cmds: dict[str, Sequence[str]], runs: int, cwd: Path, warm: bool = True) -> dict[str, float]:
@@ -198,10 +226,26 @@ def main(argv: Sequence[str] | None = None) -> int:
                 f"`gearsvg gear -m 3 -z 17 -o g.{fmt}`",
                 ms(t[fmt]),
                 f"{ms(t[f'floor {fmt}'])} (`import click, {lib}`): {ratio:.2f} ×",
-                f"≤ {STARTUP_RATIO} × floor",
-                verdict(ratio <= STARTUP_RATIO),
+                f"≤ {STARTUP_RATIO[fmt]} × floor",
+                verdict(ratio <= STARTUP_RATIO[fmt]),
             )
         row("`gearsvg --version`", ms(t["version"]), f"{t['version'] / t['floor svg']:.2f} × the SVG floor")
+
+        # gearsvg's own imports in those runs, interleaved.
+        imports: dict[str, list[float]] = {"svg": [], "dxf": []}
+        counts: dict[str, int] = {}
+        for _ in range(runs):
+            for fmt in imports:
+                seconds, counts[fmt] = import_time(
+                    gearsvg("gear", "-m", "3", "-z", "17", "-o", f"g.{fmt}"), cwd
+                )
+                imports[fmt].append(seconds)
+        for fmt, times in imports.items():
+            row(
+                f"gearsvg's own imports, `gear … -o g.{fmt}`",
+                ms(statistics.median(times)),
+                f"{counts[fmt]} gearsvg modules (`-X importtime`, self times summed)",
+            )
 
         # Batch: the marginal cost of one more gear.
         files = {

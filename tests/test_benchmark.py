@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import re
 import subprocess
 import sys
 from pathlib import Path
@@ -22,4 +23,11 @@ def test_quick_benchmark_prints_its_table() -> None:
     for needle in ("-o g.svg`", "-o g.dxf`", "`import click, svgwrite`", "`import click, ezdxf`", "`batch`"):
         assert any(needle in line for line in lines), needle
     assert any(line.startswith("| peak memory, 100 teeth, SVG |") for line in lines)
+    # Each start-up beside its own target, and gearsvg's own import time in both runs.
+    assert any("-o g.svg` |" in line and "| ≤ 1.1 × floor |" in line for line in lines)
+    assert any("-o g.dxf` |" in line and "| ≤ 0.8 × floor |" in line for line in lines)
+    for fmt in ("svg", "dxf"):
+        own = [line for line in lines if line.startswith(f"| gearsvg's own imports, `gear … -o g.{fmt}` |")]
+        assert len(own) == 1, fmt
+        assert re.search(r"\| \d+\.\d ms \| \d+ gearsvg modules", own[0]), own[0]
     assert lines[-1].startswith("Machine: ")
