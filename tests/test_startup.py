@@ -210,3 +210,43 @@ def test_import_gearsvg_is_light(tmp_path: Path) -> None:
         "json.dump({'code': 0, 'modules': light}, open(sys.argv[1], 'w'))\n"
     )
     assert modules_after(tmp_path, code=code) == {"gearsvg"}
+
+
+def test_the_collector_resumes_once_the_command_is_found(tmp_path: Path) -> None:
+    """``python -m gearsvg`` pauses the collector for start-up; the command runs collected, with
+    what start-up made frozen."""
+    code = (
+        "import gc, json, sys\n"
+        "report, sys.argv = sys.argv[1], ['gearsvg', 'gear', '-m', '1', '-z', '12', '-o', 'x.svg']\n"
+        "gc.disable()\n"
+        "from gearsvg.cli import main\n"
+        "try:\n"
+        "    main(collector_paused=True)\n"
+        "except SystemExit:\n"
+        "    pass\n"
+        "state = ['enabled'] if gc.isenabled() else []\n"
+        "state += ['frozen'] if gc.get_freeze_count() else []\n"
+        "json.dump({'code': 0, 'modules': state}, open(report, 'w'))\n"
+    )
+    assert modules_after(tmp_path, code=code) == {"enabled", "frozen"}
+    assert (tmp_path / "x.svg").read_bytes().startswith(b"<?xml")
+
+
+def test_import_on_a_fresh_stack(tmp_path: Path) -> None:
+    """It imports the module on a thread of its own, and leaves a failed import to the caller."""
+    code = (
+        "import json, sys, threading\n"
+        "from gearsvg.cli.jobs import import_on_a_fresh_stack\n"
+        "assert 'colorsys' not in sys.modules\n"
+        "seen = []\n"
+        "threading.settrace(lambda *a: seen.append(threading.current_thread().name))\n"
+        "import_on_a_fresh_stack('colorsys')\n"
+        "import_on_a_fresh_stack('gearsvg.no_such_module')\n"
+        "loaded = ['colorsys'] if 'colorsys' in sys.modules else []\n"
+        "json.dump({'code': 0, 'modules': loaded + sorted(set(seen))}, open(sys.argv[1], 'w'))\n"
+    )
+    assert modules_after(tmp_path, code=code) == {
+        "colorsys",
+        "import colorsys",
+        "import gearsvg.no_such_module",
+    }

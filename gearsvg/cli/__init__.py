@@ -158,6 +158,20 @@ class GearsvgGroup(click.Group):
     def __init__(self, *args: Any, lazy_commands: Mapping[str, str] | None = None, **kwargs: Any) -> None:
         super().__init__(*args, **kwargs)
         self.commands = LazyCommands(lazy_commands or {})
+        #: Whether start-up runs with the collector paused (:func:`main`), until the command is found.
+        self.collector_paused = False
+
+    def resolve_command(
+        self, ctx: click.Context, args: list[str]
+    ) -> tuple[str | None, click.Command | None, list[str]]:
+        found = super().resolve_command(ctx, args)
+        if self.collector_paused:
+            # Start-up is over (the command's module is imported): what it made stays, and is
+            # frozen so that no collection walks it again; the command runs collected.
+            self.collector_paused = False
+            gc.freeze()
+            gc.enable()
+        return found
 
     def invoke(self, ctx: click.Context) -> Any:
         try:
@@ -230,15 +244,18 @@ def _terminate(signum: int, frame: object) -> None:
     raise Terminated(signum)
 
 
-def main() -> None:
-    """Console-script entry point (and ``python -m gearsvg``).
+def main(collector_paused: bool = False) -> None:
+    """The command line, run as a whole process (gearsvg.__main__ runs it).
 
     SIGTERM and SIGHUP unwind the run like Ctrl-C does, so that a temporary output file is
     removed and the error is one line; SIGKILL cannot be caught (see README "Reliability").
+    With ``collector_paused`` (the caller paused the garbage collector before importing this
+    module), the collector resumes once the command is found.
     """
     for signum in (signal.SIGTERM, getattr(signal, "SIGHUP", None)):
         if signum is not None:
             signal.signal(signum, _terminate)
+    cli.collector_paused = collector_paused
     try:
         cli.main(prog_name="gearsvg")
     finally:

@@ -10,7 +10,9 @@ from __future__ import annotations
 
 import contextlib
 import gc
+import importlib
 import sys
+import threading
 from collections.abc import Callable, Iterator
 from contextvars import ContextVar
 from typing import TYPE_CHECKING, Any
@@ -47,6 +49,8 @@ class Output:
         self.path = output
         self.kind = output_format(output, fmt_opt)
         if self.kind == "svg":
+            # The colour check below loads svgwrite: loaded here, the way that costs least.
+            import_on_a_fresh_stack("svgwrite")
             check_colour(stroke, "--stroke")
             check_colour(mark_color, "--mark-color")
         if dxf_version == "R12" and dxf_curves == "spline":
@@ -118,6 +122,28 @@ class Output:
         from gearsvg.writers.encode import encode_animation
 
         return encode_animation(motion, self.options())
+
+
+def import_on_a_fresh_stack(module: str) -> None:
+    """Import ``module`` now, on a thread of its own, where the stack starts empty.
+
+    CPython 3.11 keeps the interpreter's frames in chunks of 16 KiB and frees a chunk as soon
+    as the frame at its base returns.  svgwrite's import compiles hundreds of regular
+    expressions, whose recursion, begun deep in a command's call stack, crosses a chunk's edge
+    back and forth thousands of times: an mmap and an munmap each, 40 ms of an SVG run.  Begun
+    at the bottom of a stack, as ``import svgwrite`` at a script's top level is, it fits in one.
+    (A failed import is left to the writer, which raises it where it is used.)
+    """
+    if module in sys.modules:
+        return
+
+    def load() -> None:
+        with contextlib.suppress(Exception):
+            importlib.import_module(module)
+
+    loader = threading.Thread(target=load, name=f"import {module}", daemon=True)
+    loader.start()
+    loader.join()
 
 
 @contextlib.contextmanager
