@@ -213,8 +213,8 @@ def test_import_gearsvg_is_light(tmp_path: Path) -> None:
 
 
 def test_the_collector_resumes_once_the_command_is_found(tmp_path: Path) -> None:
-    """``python -m gearsvg`` pauses the collector for start-up; the command runs collected, with
-    what start-up made frozen."""
+    """``python -m gearsvg`` pauses the collector for start-up; the command runs collected.
+    (Without ``collector_paused`` the collector stays as the caller left it: off, here.)"""
     code = (
         "import gc, json, sys\n"
         "report, sys.argv = sys.argv[1], ['gearsvg', 'gear', '-m', '1', '-z', '12', '-o', 'x.svg']\n"
@@ -224,11 +224,9 @@ def test_the_collector_resumes_once_the_command_is_found(tmp_path: Path) -> None
         "    main(collector_paused=True)\n"
         "except SystemExit:\n"
         "    pass\n"
-        "state = ['enabled'] if gc.isenabled() else []\n"
-        "state += ['frozen'] if gc.get_freeze_count() else []\n"
-        "json.dump({'code': 0, 'modules': state}, open(report, 'w'))\n"
+        "json.dump({'code': 0, 'modules': ['enabled'] if gc.isenabled() else []}, open(report, 'w'))\n"
     )
-    assert modules_after(tmp_path, code=code) == {"enabled", "frozen"}
+    assert modules_after(tmp_path, code=code) == {"enabled"}
     assert (tmp_path / "x.svg").read_bytes().startswith(b"<?xml")
 
 
