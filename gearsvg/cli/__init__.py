@@ -22,7 +22,9 @@ Start-up matters (gearsvg runs from makefiles, dozens of times a build): the gro
 commands by where they live (:data:`COMMANDS`) and imports a command's module only when that
 command runs, or when ``--help`` lists them all; the command modules import only click and
 the small tables they need, and the geometry, the writers, json and each writer's library are
-imported where they are used.
+imported where they are used (svgwrite on a thread of its own: gearsvg.cli.jobs).  The script
+(gearsvg.__main__) runs start-up with the garbage collector paused; :func:`main` resumes it
+once the command is found.
 """
 
 from __future__ import annotations
