@@ -1,44 +1,10 @@
 """A cycloidal drive's parts: its disc (or two), the pin-ring plate and the output plate.
 
-The drive (see gearsvg.profiles.disc for the disc's equation): N pins of diameter D on the pin
-circle P, the disc (N−1 lobes) on an eccentric of E, turning by −θ/(N−1) while the input turns
-by θ; K output pins of diameter d, standing in the output plate on the output circle, run in
-holes d + 2E wide in the disc and take off its turn: the reduction is N−1 : 1.
-
-Each part is drawn about its own centre, (0, 0), holes first (CW), its outline last (CCW),
-every cut contour moved half the kerf into the waste (holes shrink, outlines grow; the disc's
-outline is its exact parallel, see gearsvg.profiles.disc.disc_period).
-
-Where things are, so that the drawings go together (the angles the integrator's animation
-needs):
-
-* the ring plate's pin k is at angle 2πk/N on the pin circle (pin 0 on +x);
-* the disc's first valley is on +x: with the eccentric pointing along +x (θ = 0), pin 0 sits
-  in it.  At input angle θ the disc's centre is at E·(cos θ, sin θ) and it is turned by
-  −θ/(N−1) about that centre;
-* output hole and output pin k are at angle 2πk/K on the output circle (the first on +x); the
-  output plate turns with the disc, by −θ/(N−1) about the drive's centre;
-* mounting hole k is at angle (2k + 1)·π/M on the mounting circle (between the axes).
-
-Two discs (``discs=2``) run on two eccentrics half a turn apart, for balance: the second disc's
-centre is at −E·(cos θ, sin θ), and it turns by −θ/(N−1) with the first, taking off the same
-output pins.  To mesh with the pins from the opposite side its lobes are turned by half a lobe
-pitch, π/(N−1), against its holes: drawn on its own centre, the second disc is the first with
-its outline (not its holes) turned by π/(N−1), a tip on +x.  (With an odd number of lobes and
-an even K that is the first disc itself turned half a turn; with an even number of lobes it is
-a different part.)
-
-Defaults (all documented on :class:`DriveSpec`):
-
-* bore 22 mm: the outer diameter of a 608 bearing, the usual eccentric bearing;
-* output pins as thick as the ring pins, 6 of them, on a circle halfway between the bore and
-  the disc's root (valley) circle: r_o = (bore/2 + r_root)/2;
-* the ring plate's input bore 8 mm (the 608's shaft); 4 mounting holes of 4.5 mm (ISO 273's
-  medium clearance for M4) on a circle whose holes stand one hole diameter clear of the pin
-  holes, R + D/2 + 1.5·h; the plate's rim one hole diameter beyond them, its diameter the
-  mounting circle's plus 3·h;
-* the output plate as wide as the disc's root circle, so that it turns inside the ring of pins;
-  no centre bore.
+N pins of diameter D on the pin circle P, the disc (N−1 lobes, gearsvg.profiles.disc) on an
+eccentric E, and K output pins of diameter d in holes d + 2E wide: the reduction is N−1 : 1.
+Each part is drawn about its own centre, holes first (CW), its outline last (CCW), half the kerf
+into the waste.  docs/cycloidal-drives.md gives where each part and hole stands (the angles an
+animation needs), the second disc's half-lobe turn, and the defaults of :class:`DriveSpec`.
 """
 
 from __future__ import annotations

@@ -1,92 +1,19 @@
 """The cycloidal drive's disc: the exact outline a ring of pins asks for, and its one lobe.
 
-The drive
-=========
+N pins of radius Rr on a circle of radius R, eccentricity E, N−1 lobes (docs/cycloidal-drives.md
+derives and explains each formula).  The pin-centre path, an epitrochoid, with u(a) = (cos a, sin a):
 
-N ring pins of radius Rr stand on a circle of radius R (the *pin circle*, diameter P = 2R),
-pin k at angle 2πk/N.  The input turns an eccentric by θ; the disc's centre sits on it at
-E·(cos θ, sin θ) and, held by the pins, the disc turns by −θ/(N−1).  It has N−1 lobes, and the
-output (the disc's turn, taken off by pins in holes d + 2E wide) runs N−1 times slower than the
-input, the other way round: the reduction is N−1 : 1.
+    P(t)  = R·u(t) − E·u(N t),                 t ∈ [0, 2π),  regular while E·N < R
+    |P′|² = R² + N²E² − 2 R N E·cos s,         s = (N−1)·t
+    κ(t)  = (R² + N³E² − R N E (N+1)·cos s) / |P′|³
+    n(t)  = u(t + ψ),   ψ(t) = atan2(sin((1−N)t), R/(E N) − cos((1−N)t))
 
-The pin-centre path, an epitrochoid
-===================================
+The disc is its inward parallel curve at d = Rr + C (C the clearance; less half the kerf):
 
-Seen from the disc, pin k's centre is q_k = Rot(θ/(N−1))·(R·u(2πk/N) − E·u(θ)), with
-u(a) = (cos a, sin a).  With t = θ/(N−1) + 2πk/N (so that N·t = θ + t + 2πk) every pin traces
-the same curve, the epitrochoid
+    D(t) = P(t) − d·u(t + ψ),   free of cusps while d < ρ_min = 1/max κ (:func:`max_curvature`)
 
-    P(t) = R·u(t) − E·u(N t),                                   t ∈ [0, 2π),
-
-    P′(t)  = R·u′(t) − N E·u′(N t),       u′(a) = (−sin a, cos a),
-    P″(t)  = −R·u(t) + N² E·u(N t),
-    |P′|²  = R² + N²E² − 2 R N E·cos s,   s = (N−1)·t,
-    κ(t)   = (R² + N³E² − R N E (N+1)·cos s) / |P′|³     (P′ × P″ / |P′|³).
-
-It runs CCW, is symmetric in the x axis (P(−t) is P(t) mirrored) and turns into itself by the
-lobe pitch 2π/(N−1): P(t + 2π/(N−1)) = Rot(2π/(N−1))·P(t).  P(0) = (R − E, 0) is a *valley*
-(where pin 0 sits at θ = 0, deepest in the disc) and P(π/(N−1)) a *tip*, at R + E.
-
-It is regular (no loop, no cusp) while |P′| > 0 everywhere, i.e. R − N E > 0: **E·N < R**.
-
-Its outward unit normal is n(t) = (P′_y, −P′_x)/|P′|, and as a complex number
-R·e^{it} − N E·e^{iNt} = e^{it}·(R − N E·e^{i(N−1)t}), so n(t) = u(t + ψ) with
-
-    ψ(t) = atan2(sin((1−N)t), R/(E N) − cos((1−N)t)).
-
-The normal line at P(t) passes through the pitch point I(t) = E(N−1)·u(N t), as the law of
-gearing asks: P − I = R·u(t) − N E·u(N t) ∥ n.
-
-The disc
-========
-
-The disc's outline is the epitrochoid's inward parallel curve at the pin radius plus the
-clearance, d = Rr + C:
-
-    D(t) = P(t) − d·n(t) = P(t) − (Rr + C)·u(t + ψ),
-
-    x = R cos t − (Rr + C) cos(t + ψ) − E cos(N t),
-    y = R sin t − (Rr + C) sin(t + ψ) − E sin(N t).
-
-This is the design notes' formula (which writes y with the opposite sign: their curve at t is
-D(−t), the same outline traversed the other way; tests/test_disc.py checks it).  A pin's
-centre is always on P, so every pin is at the normal distance d from the disc: its surface
-is C from the disc's, everywhere and at every θ (the *equidistant* modification).
-
-A parallel curve keeps its tangent where 1 − d·κ > 0, and its signed curvature radius is
-ρ − d.  So the outline is free of cusps and self-intersection while d is below the smallest
-positive radius of curvature of P, ρ_min = 1/max κ (at the lobe tips, or on their flanks when
-E·N is near R); where P is concave (κ < 0, in the valleys when N³E² + R² < R N E (N+1)) the
-inward offset only rounds it more.  max κ is found in closed form: κ is a function of
-c = cos s, stationary where c = (3·D·A − 2·B·C)/(B·D) with A = R² + N³E², B = R N E (N+1),
-C = R² + N²E², D = 2 R N E (see :func:`max_curvature`).
-
-Half the laser's kerf, k, moves the outline into the waste, outwards: the outline cut is the
-parallel curve at d = Rr + C − k, exact.
-
-Pressure angle
-==============
-
-The pressure angle at a contact is the angle between the line of action (the common normal,
-from the pin's centre through the contact point, and through the pitch point) and the
-direction of the velocity of the disc's contact point, the disc turning about its own centre
-(the eccentric, the carrier, held still: the pair is then an internal gear pair of N−1 and N
-teeth).  This is the usual definition for cycloid reducers (e.g. D. C. H. Yang and
-J. G. Blanche, "Design and application guidelines for cycloid drives with machining
-tolerances", Mech. Mach. Theory 25 (1990); "What is pressure angle and why it's important
-(cycloidal drives)", mevirtuoso.com: "the angle between the common normal at the cycloid–pin
-contact and the instantaneous velocity direction at that point").  With X the contact point
-(on the pin, P − Rr·n) and n the normal, cos α = |X × n| / |X|.  It is 90° at a tip and in a
-valley, where the normal is radial and carries no torque, and least on the flank.
-
-The drawn lobe
-==============
-
-:func:`disc_period` fits half a lobe, valley to tip (t ∈ [0, π/(N−1)]), by the fewest G1
-minimax cubics, balanced biarcs or chords within the tolerance (gearsvg.geometry.fitting.fit_exact,
-measured against the exact parallel curve), and mirrors it in the tip's radial line:
-D(2π/(N−1) − t) is D(t) mirrored there.  The lobe, valley to valley, CCW about the disc's
-centre, with its first valley on the +x axis, patterned N−1 times is the whole outline.
+Pressure angle at a contact X (on the pin, P − Rr·n): cos α = |X × n| / |X| (Yang and Blanche,
+Mech. Mach. Theory 25, 1990).  :func:`disc_period` fits half a lobe, valley to tip, and mirrors it.
 """
 
 from __future__ import annotations

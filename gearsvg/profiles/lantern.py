@@ -1,59 +1,15 @@
 """Lantern (pin) gears: a wheel whose teeth drive the round pins of a lantern, as exact curves.
 
-The lantern is a disc with ``pins`` holes of diameter D on its pitch circle (radius
-r_L = m·pins/2), plus its bore; pins pressed into the holes are its teeth.  The lantern part
-itself is assembled from circles elsewhere: this module gives its pitch radius, pin centres
-and disc radius, and the wheel's tooth period.
+docs/clock-and-lantern.md explains the construction and the defaults.  The lantern has ``pins``
+pins of diameter D on its pitch circle r_L = m·pins/2; the wheel (pitch radius R = m·z/2) meshes
+at R + r_L.  A pin's centre traces, in the wheel's frame, the epicycloid of a circle of radius
+r_L rolling on R (gearsvg.profiles.epicycloid), whose radius of curvature is
 
-The wheel (z teeth, pitch radius R = m·z/2) meshes at centre distance R + r_L.  As the
-lantern's pitch circle rolls on the wheel's, a pin's centre traces, in the wheel's frame, the
-epicycloid of a circle of radius r_L rolling outside R, traced by a point on its rim
-(gearsvg.profiles.cycloid.Epicycloid).  Its cusps lie on the wheel's pitch circle, one at the
-middle of each tooth space: a pin's centre never goes inside the wheel's pitch circle.
+    4ρ(R + ρ)/(R + 2ρ)·sin(R·t/(2ρ))
 
-The wheel's tooth flank is the envelope of the pin's circle along that path: the exact offset
-of the epicycloid, by the pin radius r_p, towards the tooth (Epicycloid with offset −r_p).
-Near the cusp the epicycloid's radius of curvature 4ρ(R + ρ)/(R + 2ρ)·sin(R·t/(2ρ)) is below
-r_p and the offset folds back (a swallowtail, t < t*); the flank is the offset's regular branch
-beyond t*, from where it leaves the circle of the pin at the cusp.  So, from the bottom of the
-space below the tooth (polar angle −π/z), the lower half of the outline is
-
-1. the root, rounded to fit the pin with clearance c: the pin's circle (radius r_p) moved c
-   deeper, about c_δ = (R − c)·u(−π/z), from its lowest point (root radius R − r_p − c) up
-   to where it crosses
-2. the circle of the pin at the cusp, about (R, −π/z) with radius r_p, up to where the flank
-   leaves it (at X, the only part of that circle that is envelope),
-3. the flank, fitted by G1 minimax cubics (or biarcs, chords) within the tolerance, up to the
-   tip circle,
-
-then the tip land, and the upper half mirrored.
-
-Backlash jt: each flank (with its root rounds) is the conjugate one above turned δ = jt/(2R)
-about the wheel's centre towards its tooth, and an arc about the centre, tangent to both roots
-at their lowest points (radius R − r_p − c), joins the two halves of the space.  Turning a
-flank about the wheel's centre is the same as turning the wheel, so the pins stay conjugate to
-the flanks and the wheel's free turn between two pins is exactly 2δ at every angle of the mesh:
-jt on the wheel's pitch circle, and jt on the lantern's (the pitch circles roll).  This is not
-an offset along the normal: a normal offset of jt/2 gives a circumferential play of
-jt/(2·cos α) per flank, α the angle between the flank's normal and the pitch circle's tangent,
-which grows along the flank; the turn gives jt everywhere, to the last bit and not to first
-order.  Every corner (at the circles' crossing Y and
-at X) is convex, and offsets (kerf) as the cycloid's: arcs keep their centres, the flank is
-the parallel curve at −r_p + d, and convex corners gain arcs of radius d about them.
-
-Defaults (this module's choices: no standard gives them):
-
-* pin diameter D = π·m/2, half the circular pitch: the lantern's pins and spaces are equal on
-  its pitch circle, as an involute gear's teeth and spaces are.
-* clearance c = 0.1·m at the root's bottom (the standard cycloidal pinion has 0.4·m below the
-  wheel's tip; a pin does not reach as deep as a tooth's tip, so less is enough).
-* addendum 0.95 of the height where the two flanks of a tooth meet: BS 978-2's rule for its
-  wheels (gearsvg.profiles.cycloid.PRACTICAL_ADDENDUM, Sparks), leaving a small tip land.
-* backlash jt = 0.04·m, the involute pair's default: no standard gives a lantern's, and with
-  none the pins touch both flanks of their space, so the fits' errors (±0.05 µm per mm of
-  module) make them overlap; 0.04·m (40 µm at m 1) is two hundred times the collision
-  tolerance (2e-4·m), and a clock's lantern runs with shake to spare.
-* tolerance 0.05 µm per mm of module for cubics, 1 µm for arcs and lines (as the cycloid's).
+The flank is that epicycloid offset by the pin radius r_p towards the tooth (its regular branch
+beyond the swallowtail at the cusp); the root is the pin's circle moved the clearance c deeper.
+Backlash jt turns each flank by δ = jt/(2R) about the wheel's centre, which keeps it conjugate.
 """
 
 from __future__ import annotations
