@@ -1,13 +1,8 @@
 """Validated, frozen gear specifications: a tooth system's spec with the gear's body.
 
-Standard proportions (the article's, after Maitra): an external gear has addendum 1.0·m,
-dedendum 1.25·m and root fillet radius 0.375·m (1.5 × the clearance 0.25·m); a ring
-(internal) gear has addendum 0.6·m, dedendum 1.25·m and fillet 0.375·m.
-
-    pitch radius  r = m·z/2          base radius  Rb = r·cos φ
-    external:     tip  Ra = r + ha·m root Rf = r − hf·m
-    internal:     tip  Ra = r − ha·m root Rf = r + hf·m
-    circular pitch p = π·m,           tooth thickness at the pitch circle s = π·m/2
+The teeth are any tooth system's frozen spec (gearsvg.profiles.system.ToothSpec; the involute's
+proportions are in gearsvg.profiles.involute_spec); the body is the bore, the hub
+(gearsvg.parts.hub) and a ring's rim, whose default diameter is the root diameter + 6·m.
 """
 
 from __future__ import annotations
