@@ -12,6 +12,8 @@ from __future__ import annotations
 import math
 from collections.abc import Sequence
 
+from gearsvg.errors import Notice, Opt
+
 __all__ = [
     "BULGE_DECIMALS",
     "DEFAULT_DECIMALS",
@@ -166,8 +168,13 @@ def output_decimals(precision: int | None, tolerance_mm: float | None) -> int:
         return need
     if tolerance_mm is not None and precision < need:
         raise ValueError(
-            f"precision {precision} rounds points by up to {fmt_mm(rounding_bound_mm(precision))} mm, more "
-            f"than 1/{round(1 / ROUNDING_SHARE)} of tolerance {fmt_mm(tolerance_mm)} mm: give at least "
-            f"{need}, or leave precision out"
+            Notice(
+                "precision",
+                Opt("precision"),
+                f" {precision} rounds points by up to {fmt_mm(rounding_bound_mm(precision))} mm, more "
+                f"than 1/{round(1 / ROUNDING_SHARE)} of ",
+                Opt("tolerance"),
+                f" {fmt_mm(tolerance_mm)} mm: give at least {need}, or leave precision out",
+            )
         )
     return precision

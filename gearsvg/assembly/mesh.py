@@ -27,6 +27,7 @@ import math
 from dataclasses import dataclass
 from typing import Any, Protocol
 
+from gearsvg.errors import Notice
 from gearsvg.geometry import Contour, Line, Vec
 from gearsvg.limits import DEFAULT_BACKLASH_PER_MODULE, LIMITS
 from gearsvg.numfmt import fmt_mm
@@ -484,12 +485,13 @@ class MeshReport:
     contact_ratio: float
     backlash_mm: float
     backlash_by: str
-    warnings: tuple[str, ...]
+    warnings: tuple[Notice, ...]
     collides_at_rest_mm: float  # > 0: the drawn parts overlap as laid out
     #: The deepest overlap of the drawn outlines through a pitch, at rest or turning (0: none).
     collision_mm: float = 0.0
-    #: What makes them collide, where a warning says it (tip or involute interference).
-    collision_cause: str = ""
+    #: What makes them collide, where a warning says it (its cause "tip-interference",
+    #: "involute-interference" or "collision"), in the words a refusal quotes; None: no collision.
+    collision_cause: Notice | None = None
     #: The least clearance of the drawn outlines through a pitch (radially, at the sampled
     #: points and positions): for conjugate flanks the same as laid out, and finer sampled.
     least_gap_mm: float = math.inf
@@ -533,11 +535,14 @@ def mesh_report(
             f"on the line of action (contact ratio {eps:.3f})",
             (("lower", "backlash"), ("lower", "shift"), ("lower", "mate-shift")),
         )
-    warn: list[str] = []
+    warn: list[Notice] = []
     if eps < MIN_CONTACT_RATIO:
         warn.append(
-            f"contact ratio {eps:.3f} is below {MIN_CONTACT_RATIO}"
-            + ("; under 1 the teeth lose contact between pairs" if eps < 1.0 else "")
+            Notice(
+                "contact-ratio",
+                f"contact ratio {eps:.3f} is below {MIN_CONTACT_RATIO}"
+                + ("; under 1 the teeth lose contact between pairs" if eps < 1.0 else ""),
+            )
         )
     for name, g in zip(names, (p1, p2), strict=True):
         warn += gear_warnings(g, name)
@@ -556,12 +561,14 @@ def mesh_report(
     # A root the rack generated is its own clearance cut: no tip of the system reaches past it.
     reaches: list[str] = []
     generated = [root_form(g.involute) == "generated" for g in (p1, p2)]
-    causes_from = len(warn)
+    cause: Notice | None = None
     if pair.internal and mate_tip < 0.0:
-        warn.append(
+        cause = Notice(
+            "involute-interference",
             f"involute interference: the {other}'s tip reaches past the {pin}'s base circle "
-            f"(by {fmt_mm(-mate_tip)} mm along the line of action)"
+            f"(by {fmt_mm(-mate_tip)} mm along the line of action)",
         )
+        warn.append(cause)
     elif mate_tip < f1 and not generated[0]:
         what = "below the base circle" if mate_tip < 0.0 else "below the usable involute"
         reaches.append(f"the {other}'s tip reaches {fmt_mm(f1 - mate_tip)} mm {what} of the {pin}")
@@ -570,13 +577,15 @@ def mesh_report(
         reaches.append(f"the {pin}'s tip reaches {fmt_mm(g1 - mate_form)} mm {where} of the {other}")
     for r in reaches:
         if collides:
-            warn.append(f"tip interference: {r}, and {clash}")
+            tip = Notice("tip-interference", f"tip interference: {r}")
+            cause = cause or tip
+            warn.append(tip.plus(f", and {clash}"))
         else:
-            warn.append(f"contact off the involute: {r}; the drawn outlines clear it")
+            warn.append(Notice("off-involute", f"contact off the involute: {r}; the drawn outlines clear it"))
     if collides and not reaches:
         kind = f"the {names[0]}'s and the {names[1]}'s tips" if pair.internal else "the teeth"
-        warn.append(f"{clash}: {kind} interfere")
-    cause = next((w for w in warn[causes_from:] if "interference" in w or "interfere" in w), "")
+        warn.append(Notice("collision", f"{clash}: {kind} interfere"))
+        cause = cause or warn[-1]
     if pair.internal:
         # Radial assembly: push the pinion in along the line of centres, unturned, from where
         # its tips clear the ring's tips.
@@ -585,8 +594,11 @@ def mesh_report(
         trim = max(_overlap(trimming, 0.0, 0.0, -depth * (1 - k / 60)) for k in range(61))
         if trim > tol:
             warn.append(
-                f"trimming interference: the {names[0]} cannot be put in radially (outlines overlap by "
-                f"{fmt_mm(trim)} mm); assemble it axially"
+                Notice(
+                    "trimming-interference",
+                    f"trimming interference: the {names[0]} cannot be put in radially (outlines overlap by "
+                    f"{fmt_mm(trim)} mm); assemble it axially",
+                )
             )
     return MeshReport(
         a,
@@ -598,7 +610,7 @@ def mesh_report(
         tuple(warn),
         at_rest if at_rest > tol else 0.0,
         sweep if collides else 0.0,
-        cause if collides else "",
+        cause if collides else None,
         # The normal gap on each side of a tooth, jt·cos α′/2, where the sampled (radial) gap
         # overstates it on flanks that run nearly radially.
         min(-sweep, pair.backlash_mm * math.cos(aw) / 2.0),

@@ -16,7 +16,7 @@ from typing import Any, Protocol
 from gearsvg.assembly.mesh import MeshReport, PairSpec, make_pair, mesh_report, shifts_for_distance
 from gearsvg.assembly.placed import Placed, mark_arm, motion_of, placed_part
 from gearsvg.assembly.plate import PLATE_GAP_MM, PlateSpec, plate_contours
-from gearsvg.errors import GeometryError
+from gearsvg.errors import GeometryError, Notice, Opt
 from gearsvg.geometry import Drawing, Motion, Part, Vec, cross
 from gearsvg.limits import DEFAULT_BACKLASH_PER_MODULE
 from gearsvg.numfmt import fmt_mm
@@ -205,21 +205,24 @@ class Clearance(Protocol):
 
 def touching_refusal(
     rep: Clearance, module_mm: float, names: tuple[str, str] | None = None, parts: str = "gears"
-) -> str | None:
+) -> Notice | None:
     """Why an assembly view of a pair (``parts``: "gears", or "pinion and rack") is refused: its
     two cut outlines touch as laid out (no backlash), so a file of them could not be cut; or
     None.  The one layout rule for gears in mesh: parts laid out apart (on a sheet, or with
     kerf) are never checked here."""
     if rep.collision_mm > 0.0 or rep.least_gap_mm >= TOUCH_GAP_PER_MODULE * module_mm:
         return None
-    return (
+    return Notice(
+        "touching",
         f"{mesh_prefix(names)}the drawn {parts} lie {fmt_mm(max(rep.least_gap_mm, 0.0))} mm apart as laid "
         f"out, under the {fmt_mm(TOUCH_GAP_PER_MODULE * module_mm)} mm (0.005·m) a cut needs between them: "
-        "give sheet to lay them out apart, or more backlash"
+        "give ",
+        Opt("sheet"),
+        " to lay them out apart, or more backlash",
     )
 
 
-def collision_refusal(rep: MeshReport, names: tuple[str, str] | None = None) -> str | None:
+def collision_refusal(rep: MeshReport, names: tuple[str, str] | None = None) -> Notice | None:
     """Why a pair is refused: its drawn outlines collide, at rest or as they turn; or None.
 
     The one rule for every command that draws gears in mesh (pair, planetary): a collision is
@@ -234,10 +237,12 @@ def collision_refusal(rep: MeshReport, names: tuple[str, str] | None = None) -> 
         if rep.collides_at_rest_mm > 0.0
         else f"collide by up to {fmt_mm(rep.collision_mm)} mm as they turn"
     )
-    cause = f" ({rep.collision_cause.split(', and the drawn')[0]})" if rep.collision_cause else ""
-    return (
-        f"{mesh_prefix(names)}the drawn gears collide: their outlines {where}{cause}; "
-        "give allow-collision to draw them anyway"
+    cause = f" ({rep.collision_cause})" if rep.collision_cause is not None else ""
+    return Notice(
+        "collision",
+        f"{mesh_prefix(names)}the drawn gears collide: their outlines {where}{cause}; give ",
+        Opt("allow-collision"),
+        " to draw them anyway",
     )
 
 

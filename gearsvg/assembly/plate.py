@@ -5,6 +5,7 @@ from __future__ import annotations
 import math
 from typing import NamedTuple
 
+from gearsvg.errors import Notice, Opt
 from gearsvg.geometry import Arc, Contour, Line, Vec
 from gearsvg.numfmt import fmt_mm
 from gearsvg.parts.spec import GeometryError
@@ -37,8 +38,13 @@ def plate_contours(
         # The finished holes (kerf compensated) are axle_mm wide: they meet once that reaches
         # the distance between their centres, and no plate is left between them.
         raise GeometryError(
-            f"axle holes of {fmt_mm(plate.axle_mm)} mm overlap: their centres are {fmt_mm(x1 - x0)} mm "
-            f"apart (the working centre distance); give --axle less than {fmt_mm(x1 - x0)} mm"
+            Notice(
+                "axle-holes",
+                f"axle holes of {fmt_mm(plate.axle_mm)} mm overlap: their centres are {fmt_mm(x1 - x0)} mm "
+                "apart (the working centre distance); give ",
+                Opt("axle"),
+                f" less than {fmt_mm(x1 - x0)} mm",
+            )
         )
     hole_r = plate.axle_mm / 2.0 - d
     big = plate.axle_mm / 2.0 + plate.margin_mm + d

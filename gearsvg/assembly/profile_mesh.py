@@ -21,6 +21,7 @@ from gearsvg.assembly.mesh import (
     deepest,
     outline_points,
 )
+from gearsvg.errors import Notice
 from gearsvg.geometry import Arc, Contour, Vec
 from gearsvg.numfmt import fmt_mm
 from gearsvg.parts.gear import toothed_contour
@@ -119,22 +120,21 @@ def profile_mesh_report(
 ) -> MeshReport:
     """Centre distance, backlash and warnings of a cycloidal or lantern pair, checked by rotation."""
     names = names or pair.names
-    warn: list[str] = []
-    for name, g, driving in zip(names, (pair.pinion, pair.mate), (True, False), strict=True):
-        found = warnings_of(g.tooth, driving)
-        warn += [f"{name}: {w}" for w in found if f"{name}: {w}" not in warn]
-    # A pair's ratio and leaves warnings are the same for both gears: say them once.
+    # A pair's ratio and leaves warnings are the same for both gears: say them once, named
+    # after the first gear that has them.
     seen: set[str] = set()
-    unique = []
-    for w in warn:
-        body = w.split(": ", 1)[1]
-        if body not in seen:
-            seen.add(body)
-            unique.append(w)
+    unique: list[Notice] = []
+    for name, g, driving in zip(names, (pair.pinion, pair.mate), (True, False), strict=True):
+        for w in warnings_of(g.tooth, driving):
+            if w not in seen:
+                seen.add(w)
+                unique.append(w.prefixed(f"{name}: "))
     tol = OVERLAP_TOLERANCE_PER_MODULE * pair.pinion.module_mm
     at_rest, sweep = rotation_overlap(pair, sweep_steps_per_pitch)
     if sweep > tol:
-        unique.append(f"the drawn outlines collide by up to {fmt_mm(sweep)} mm as they turn")
+        unique.append(
+            Notice("collision", f"the drawn outlines collide by up to {fmt_mm(sweep)} mm as they turn")
+        )
     # No line of action: the contact ratio is the arc of action (recess, along the generating
     # circle or the pin path) over the circular pitch (gearsvg.parts.system_dimensions).
     a = pair.center_distance_mm
@@ -148,7 +148,7 @@ def profile_mesh_report(
         tuple(unique),
         at_rest if at_rest > tol else 0.0,
         sweep if sweep > tol else 0.0,
-        "",
+        None,
         -sweep,
     )
 

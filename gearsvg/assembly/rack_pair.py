@@ -18,7 +18,7 @@ from gearsvg.assembly.mesh import (
     OVERLAP_TOLERANCE_PER_MODULE,
 )
 from gearsvg.assembly.placed import Placed, placed_part
-from gearsvg.errors import GeometryError
+from gearsvg.errors import GeometryError, Notice, Opt
 from gearsvg.geometry import ORIGIN, Part
 from gearsvg.numfmt import fmt_mm
 from gearsvg.parts.checks import gear_warnings
@@ -106,11 +106,11 @@ class RackReport(NamedTuple):
     contact_ratio: float
     backlash_mm: float
     backlash_by: str
-    warnings: tuple[str, ...]
+    warnings: tuple[Notice, ...]
     #: The deepest overlap of the pinion's drawn outline into the rack over a pitch (0: none).
     collision_mm: float = 0.0
-    #: What makes them collide, where a warning says it.
-    collision_cause: str = ""
+    #: What makes them collide, where a warning says it (as in gearsvg.assembly.mesh.MeshReport).
+    collision_cause: Notice | None = None
     #: The least clearance of the drawn pinion and rack through a pitch (0 or less: they touch).
     least_gap_mm: float = math.inf
 
@@ -137,24 +137,28 @@ def rack_report(pair: RackPairSpec) -> RackReport:
             f"from the pinion's axle their teeth never meet on the line of action (contact ratio "
             f"{eps:.3f}); lower the backlash"
         )
-    warn: list[str] = []
+    warn: list[Notice] = []
     if eps < MIN_CONTACT_RATIO:
-        warn.append(f"contact ratio {eps:.3f} is below {MIN_CONTACT_RATIO}")
+        warn.append(Notice("contact-ratio", f"contact ratio {eps:.3f} is below {MIN_CONTACT_RATIO}"))
     warn += gear_warnings(p, "pinion")
     sweep = _rack_overlap(pair)
     collides = sweep > OVERLAP_TOLERANCE_PER_MODULE * m
     # Only shown when they collide (with no point within reach of the rack, it is −∞).
     clash = f"the drawn outlines collide by up to {fmt_mm(sweep)} mm as they turn" if collides else ""
+    cause: Notice | None = None
     if rack_tip < form - 1e-9 * m and root_form(p.involute) != "generated":
         what = "below the base circle" if rack_tip < 0.0 else "below the usable involute"
         reach = f"the rack's tip reaches {fmt_mm(form - rack_tip)} mm {what} of the pinion"
         if collides:
-            warn.append(f"tip interference: {reach}, and {clash}")
+            cause = Notice("tip-interference", f"tip interference: {reach}")
+            warn.append(cause.plus(f", and {clash}"))
         else:
-            warn.append(f"contact off the involute: {reach}; the drawn outlines clear it")
+            warn.append(
+                Notice("off-involute", f"contact off the involute: {reach}; the drawn outlines clear it")
+            )
     elif collides:
-        warn.append(f"{clash}: the teeth interfere")
-    cause = next((w for w in warn if "interfer" in w), "") if collides else ""
+        cause = Notice("collision", f"{clash}: the teeth interfere")
+        warn.append(cause)
     return RackReport(
         pair.line_mm,
         r + p.involute.shift * m,
@@ -169,15 +173,18 @@ def rack_report(pair: RackPairSpec) -> RackReport:
     )
 
 
-def rack_collision_refusal(rep: RackReport) -> str | None:
+def rack_collision_refusal(rep: RackReport) -> Notice | None:
     """Why a pinion and rack are refused: the pinion's drawn outline cuts into the rack as it
     turns (the same rule as gearsvg.assembly.pair.collision_refusal); or None."""
     if rep.collision_mm <= 0.0:
         return None
-    cause = f" ({rep.collision_cause.split(', and the drawn')[0]})" if rep.collision_cause else ""
-    return (
+    cause = f" ({rep.collision_cause})" if rep.collision_cause is not None else ""
+    return Notice(
+        "collision",
         f"the drawn pinion and rack collide: their outlines overlap by up to {fmt_mm(rep.collision_mm)} mm "
-        f"as the pinion turns{cause}; give allow-collision to draw them anyway"
+        f"as the pinion turns{cause}; give ",
+        Opt("allow-collision"),
+        " to draw them anyway",
     )
 
 

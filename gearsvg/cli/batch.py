@@ -42,7 +42,7 @@ from typing import Any, NamedTuple
 import click
 
 from gearsvg.cli.draw import COMMANDS
-from gearsvg.cli.jobs import WARNING_PREFIX, Job, write_output
+from gearsvg.cli.jobs import Job, write_output
 from gearsvg.cli.options import option
 from gearsvg.numfmt import fmt_mm
 
@@ -363,17 +363,14 @@ def run_batch(source: str, commands: Mapping[str, click.Command], dry_run: bool 
         if dry_run:
             click.echo(f"{job.out.path}\t{job.out.kind}\t{prep.entry.label}")
             continue
-        token = WARNING_PREFIX.set(f"{prep.entry.label}: ")
         try:
-            write_output(job.data(), job.out.path)
+            write_output(job.data(f"{prep.entry.label}: "), job.out.path)
         except click.ClickException as e:
             error(f"{prep.entry.label}: {e.format_message()}")
             failed += 1
         except ValueError as e:
             error(f"{prep.entry.label}: {e}")
             failed += 1
-        finally:
-            WARNING_PREFIX.reset(token)
     if failed:
         rest = (
             ""

@@ -15,11 +15,12 @@ import click
 from gearsvg.cli.jobs import (
     DrawingCommand,
     Job,
+    Refusal,
+    Say,
     check_animate,
     library,
     take_hub,
     take_output,
-    warn,
 )
 from gearsvg.cli.options import (
     BACKLASH_DEFAULT,
@@ -35,6 +36,7 @@ from gearsvg.cli.options import (
     size_options,
 )
 from gearsvg.cli.profile import build_spec
+from gearsvg.errors import GeometryError
 from gearsvg.numfmt import fmt_mm
 
 if TYPE_CHECKING:
@@ -80,13 +82,13 @@ def gear(kerf_mm: float, marks: bool, mate: int | None, plates: str, **kw: Any) 
         spec = standalone_gear(system, take_hub(kw))
     copies = int(plates)
 
-    def make() -> bytes:
+    def make(say: Say) -> bytes:
         from gearsvg.parts.checks import gear_warnings
         from gearsvg.parts.gear import gear_copies, gear_part
 
         part = library(lambda: gear_part(spec, kerf_mm, marks))
         # Warnings only for a gear that is drawn: a refusal is one line.
-        warn(library(lambda: gear_warnings(spec)))
+        say(library(lambda: gear_warnings(spec)))
         return out.encode(gear_copies(part, copies))
 
     return Job(out, make)
@@ -162,9 +164,13 @@ def build_system_pair(system: ToothSystem, kw: dict[str, Any]) -> PairSpec:
 
 
 def report_mesh(
-    pair: PairSpec, names: tuple[str, str] | None = None, allow_collision: bool = False, in_mesh: bool = False
+    say: Say,
+    pair: PairSpec,
+    names: tuple[str, str] | None = None,
+    allow_collision: bool = False,
+    in_mesh: bool = False,
 ) -> MeshReport:
-    """Print a pair's warnings; refuse it where the drawn gears collide
+    """Print a pair's warnings by ``say``; refuse it where the drawn gears collide
     (gearsvg.assembly.pair.collision_refusal), unless --allow-collision, and an assembly view
     (``in_mesh``: the parts written where they mesh) whose outlines touch (touching_refusal).
     Any tooth system: gearsvg.assembly.pair.pair_report reports its mesh."""
@@ -173,11 +179,11 @@ def report_mesh(
     rep: MeshReport = library(lambda: pair_report(pair, names))
     refusal = collision_refusal(rep, names)
     if refusal is not None and not allow_collision:
-        raise click.ClickException(refusal.replace("give allow-collision", "give --allow-collision"))
+        raise Refusal(GeometryError(refusal))
     touching = touching_refusal(rep, pair.pinion.module_mm, names) if in_mesh else None
     if touching is not None:
-        raise click.ClickException(touching.replace("give sheet", "give --sheet"))
-    warn(rep.warnings, mesh_prefix(names))
+        raise Refusal(GeometryError(touching))
+    say(w.prefixed(mesh_prefix(names)) for w in rep.warnings)
     return rep
 
 
@@ -190,8 +196,8 @@ def build_rack_pair(
     marks: bool,
     allow_collision: bool = False,
     in_mesh: bool = True,
-) -> Callable[[], list[Part]]:
-    """``pair --rack``, checked: a function that makes its parts, warning like ``pair``."""
+) -> Callable[[Say], list[Part]]:
+    """``pair --rack``, checked: a function that makes its parts, warning by its ``say`` like ``pair``."""
     from gearsvg.assembly.rack_pair import make_rack_pair, rack_pair_parts, rack_report
 
     for flag, given in (
@@ -209,18 +215,18 @@ def build_rack_pair(
     pinion = build_spec(**kw)
     pr = library(lambda: make_rack_pair(pinion, teeth, backlash, by, height), usage=True)
 
-    def parts() -> list[Part]:
+    def parts(say: Say) -> list[Part]:
         from gearsvg.assembly.pair import touching_refusal
         from gearsvg.assembly.rack_pair import rack_collision_refusal
 
         rep = library(lambda: rack_report(pr))
         refusal = rack_collision_refusal(rep)
         if refusal is not None and not allow_collision:
-            raise click.ClickException(refusal.replace("give allow-collision", "give --allow-collision"))
+            raise Refusal(GeometryError(refusal))
         touching = touching_refusal(rep, pinion.module_mm, parts="pinion and rack") if in_mesh else None
         if touching is not None:
-            raise click.ClickException(touching.replace("give sheet", "give --sheet"))
-        warn(rep.warnings)
+            raise Refusal(GeometryError(touching))
+        say(rep.warnings)
         made: list[Part] = library(lambda: rack_pair_parts(pr, kerf_mm, marks))
         return made
 
@@ -279,7 +285,7 @@ def pair(
         rack_parts = build_rack_pair(
             kw, plate, animate, rack_height_mm, kerf_mm, marks, allow_collision, in_mesh
         )
-        return Job(out, lambda: out.encode(rack_parts(), apart=kerf_mm > 0.0))
+        return Job(out, lambda say: out.encode(rack_parts(say), apart=kerf_mm > 0.0))
     if rack_height_mm is not None:
         raise click.UsageError("--rack-height applies to --rack")
     if not (system.needs_mate or the_involute(system)):
@@ -288,11 +294,11 @@ def pair(
         )
     spec = build_system_pair(system, kw) if system.needs_mate else build_pair(kw)
 
-    def make() -> bytes:
+    def make(say: Say) -> bytes:
         from gearsvg.assembly.pair import laid_apart, pair_motion, pair_parts
 
         apart = laid_apart(spec, kerf_mm)
-        report_mesh(spec, None, allow_collision, in_mesh=not (animate or apart or out.sheet))
+        report_mesh(say, spec, None, allow_collision, in_mesh=not (animate or apart or out.sheet))
         from gearsvg.assembly.plate import PlateSpec
 
         parts = library(
@@ -344,14 +350,14 @@ def planetary(
 
     ps = library(lambda: make_planetary(**kw), usage=True)
 
-    def make() -> bytes:
+    def make(say: Say) -> bytes:
         from gearsvg.assembly.planetary import planetary_meshes, planetary_motion, planetary_parts
 
         sun_planet, planet_ring = library(lambda: planetary_meshes(ps))
         apart = kerf_mm > 0.0
         in_mesh = not (animate or apart or out.sheet)
-        report_mesh(sun_planet, ("sun", "planet"), allow_collision, in_mesh)
-        report_mesh(planet_ring, ("planet", "ring"), allow_collision, in_mesh)
+        report_mesh(say, sun_planet, ("sun", "planet"), allow_collision, in_mesh)
+        report_mesh(say, planet_ring, ("planet", "ring"), allow_collision, in_mesh)
         parts = library(lambda: planetary_parts(ps, kerf_mm, marks))
         if animate:
             return out.encode_animation(planetary_motion(ps, rpm, marks))
@@ -416,7 +422,7 @@ def rack(rack_teeth: int | None, length_mm: float | None, kerf_mm: float, marks:
     assert rack_teeth is not None
     teeth = rack_teeth
     spec = library(lambda: RackSpec(teeth=teeth, **kw), usage=True)
-    return Job(out, lambda: out.encode([library(lambda: rack_part(spec, kerf_mm, marks))]))
+    return Job(out, lambda _: out.encode([library(lambda: rack_part(spec, kerf_mm, marks))]))
 
 
 #: The drawing commands, by name: what ``batch`` entries name.

@@ -15,7 +15,7 @@ from typing import TYPE_CHECKING, Any, TypeVar
 import click
 from click.core import ParameterSource
 
-from gearsvg.cli.jobs import DrawingCommand, Job, check_animate, library, take_output
+from gearsvg.cli.jobs import DrawingCommand, Job, Say, check_animate, library, take_output
 from gearsvg.cli.options import (
     DRIVE_INFO_OPTIONS,
     OPTIONS,
@@ -151,7 +151,7 @@ def cycloidal(part: str, animate: bool, rpm: float, kerf_mm: float, marks: bool,
         raise click.UsageError("--animate shows the whole drive turning: --part applies to drawings")
     spec = build_drive(kw)
 
-    def make() -> bytes:
+    def make(_: Say) -> bytes:
         from gearsvg.assembly.drive import drive_motion, drive_selection
 
         if animate:

@@ -154,8 +154,7 @@ def info(as_json: bool, mate: int | None, backlash_by: str, units: str, **kw: An
     _print_rows(mate_rows, width)
     click.echo("\nmesh")
     _print_rows(mesh_rows, width)
-    for w in rep.warnings:
-        click.echo(f"warning: {w}")
+    warn(rep.warnings)
 
 
 def _system_info(mate: int | None, as_json: bool, kw: dict[str, Any]) -> None:
@@ -202,5 +201,4 @@ def _system_info(mate: int | None, as_json: bool, kw: dict[str, Any]) -> None:
         _print_rows(r, width)
     click.echo("\nmesh")
     _print_rows(mesh, width)
-    for w in rep.warnings:
-        click.echo(f"warning: {w}")
+    warn(rep.warnings)

@@ -1,6 +1,7 @@
 """What every drawing command shares once its options are parsed: the resolved :class:`Output`,
 the :class:`Job` that makes the file's bytes, the atomic write, warnings, and the wrapper that
-turns the library's ValueErrors into click's errors.
+turns the library's ValueErrors into click's errors.  :func:`render` is the one place a library
+message (gearsvg.errors.Notice, GeometryError) is put in the command line's words.
 
 Like the rest of ``gearsvg.cli`` it imports only click and the base modules at start-up; the
 geometry and the writers are imported where they are used.
@@ -9,15 +10,15 @@ geometry and the writers are imported where they are used.
 from __future__ import annotations
 
 import contextlib
+import functools
 import gc
 import sys
-from collections.abc import Callable, Iterator
-from contextvars import ContextVar
+from collections.abc import Callable, Collection, Iterable, Iterator
 from typing import TYPE_CHECKING, Any
 
 import click
 
-from gearsvg.errors import GeometryError
+from gearsvg.errors import GeometryError, Notice
 from gearsvg.limits import MM_PER_INCH
 
 if TYPE_CHECKING:
@@ -138,28 +139,36 @@ def gc_paused() -> Iterator[None]:
             gc.enable()
 
 
+#: How a Job's work prints warnings: :func:`warn`, with the job's options and prefix.
+Say = Callable[[Iterable[str]], None]
+
+
 class Job:
     """A drawing command's work, its options checked: where it goes, and how to make it.
 
     The command's callback returns a Job after every usage check (exit status 2); ``make``
     builds the geometry and returns the file's bytes, and fails (exit status 1) only where
-    the geometry or the output does.
+    the geometry or the output does.  ``make`` is given the function that prints its warnings
+    (:data:`Say`).  ``options`` are the command's option names (default: those of the command
+    that builds the Job), in whose words its warnings and refusals are rendered.
     """
 
-    def __init__(self, out: Output, make: Callable[[], bytes]) -> None:
+    def __init__(
+        self, out: Output, make: Callable[[Say], bytes], options: frozenset[str] | None = None
+    ) -> None:
         self.out = out
         self.make = make
-        #: The command's options, which the advice of its geometry errors may name.
-        self.options = command_options()
+        #: The command's options, which its warnings and its refusals' advice may name.
+        self.options = command_options() if options is None else options
 
-    def data(self) -> bytes:
-        """The file's bytes."""
-        token = COMMAND_OPTIONS.set(self.options)
+    def data(self, prefix: str = "") -> bytes:
+        """The file's bytes; each warning printed after ``prefix`` (batch: the entry's name)."""
+        say = functools.partial(warn, prefix=prefix, options=self.options)
         try:
             with gc_paused():
-                return self.make()
-        finally:
-            COMMAND_OPTIONS.reset(token)
+                return self.make(say)
+        except Refusal as r:
+            raise Refusal(r.error, self.options) from None
 
     def run(self) -> None:
         """Make the bytes and write them: atomically to the file, or to standard output."""
@@ -201,8 +210,7 @@ def output_precision(precision: int | None, tolerance_mm: float | None) -> int:
     try:
         return output_decimals(precision, tolerance_mm)
     except ValueError as e:
-        text = str(e).replace("precision", "--precision", 1).replace("tolerance", "--tolerance", 1)
-        raise click.UsageError(text) from None
+        raise click.UsageError(render(e)) from None
 
 
 def take_output(kw: dict[str, Any]) -> Output:
@@ -213,31 +221,57 @@ def take_output(kw: dict[str, Any]) -> Output:
     return out
 
 
-#: The running command's options, while a :class:`Job` makes its bytes outside the command.
-COMMAND_OPTIONS: ContextVar[frozenset[str] | None] = ContextVar("COMMAND_OPTIONS", default=None)
+def command_options(command: click.Command | None = None) -> frozenset[str] | None:
+    """The long names, without dashes, of ``command``'s options (default: the command click
+    is running; None: no command)."""
+    if command is None:
+        ctx = click.get_current_context(silent=True)
+        if ctx is None:
+            return None
+        command = ctx.command
+    return frozenset(o[2:] for p in command.params for o in p.opts if o.startswith("--"))
 
 
-def command_options() -> frozenset[str] | None:
-    """The long names, without dashes, of the running command's options (None: no command)."""
-    ctx = click.get_current_context(silent=True)
-    if ctx is None:
-        return COMMAND_OPTIONS.get()
-    return frozenset(o[2:] for p in ctx.command.params for o in p.opts if o.startswith("--"))
+def render(message: object, options: Collection[str] | None = None) -> str:
+    """A library message in the command line's words: each option a gearsvg.errors.Notice
+    names as ``--name`` (one of ``options``, the command's; None: any), and a GeometryError
+    with only the advice that names one of ``options``.  A ValueError is its message."""
+    if isinstance(message, ValueError) and not isinstance(message, GeometryError) and message.args:
+        message = message.args[0]
+    flag = functools.partial(_flag, options)
+    if isinstance(message, GeometryError):
+        return (message if options is None else message.advising(options)).render(flag)
+    if isinstance(message, Notice):
+        return message.render(flag)
+    return str(message)
 
 
-def library(fn: Callable[[], Any], usage: bool = False) -> Any:
+def _flag(options: Collection[str] | None, name: str) -> str:
+    return f"--{name}" if options is None or name in options else name
+
+
+class Refusal(click.ClickException):
+    """A GeometryError as the command line says it (exit status 1), rendered in the words of
+    the options it was raised for (a :class:`Job` re-raises it with its own command's)."""
+
+    def __init__(self, error: GeometryError, options: frozenset[str] | None = None) -> None:
+        super().__init__(render(error, options))
+        self.error = error
+
+
+def library(fn: Callable[[], Any], usage: bool = False, options: frozenset[str] | None = None) -> Any:
     """Run a library call: GeometryError exits 1; other ValueErrors exit 2 when ``usage``.
 
-    A GeometryError's advice keeps only what names an option of the running command.
+    The message is rendered for ``options`` (default: the running command's): a GeometryError's
+    advice keeps only what names one of them.
     """
     try:
         return fn()
     except GeometryError as e:
-        options = command_options()
-        raise click.ClickException(str(e if options is None else e.advising(options))) from None
+        raise Refusal(e, command_options() if options is None else options) from None
     except ValueError as e:
         if usage:
-            raise click.UsageError(str(e)) from None
+            raise click.UsageError(render(e, command_options() if options is None else options)) from None
         raise
 
 
@@ -288,13 +322,12 @@ def check_colour(colour: str, option: str) -> None:
         )
 
 
-#: What each warning starts with: the entry's name while ``batch`` runs it.
-WARNING_PREFIX: ContextVar[str] = ContextVar("WARNING_PREFIX", default="")
-
-
-def warn(lines: tuple[str, ...] | list[str], prefix: str = "") -> None:
+def warn(lines: Iterable[str], prefix: str = "", options: frozenset[str] | None = None) -> None:
+    """Print warnings to standard error, one ``Warning: `` line each, after ``prefix``, each
+    rendered (:func:`render`) for ``options`` (default: the running command's)."""
+    opts = command_options() if options is None else options
     for w in lines:
-        click.echo(f"Warning: {WARNING_PREFIX.get()}{prefix}{w}", err=True)
+        click.echo(f"Warning: {prefix}{render(w, opts)}", err=True)
 
 
 HUB_KEYS = (

@@ -18,6 +18,7 @@ from __future__ import annotations
 
 import math
 
+from gearsvg.errors import Notice
 from gearsvg.numfmt import fmt_mm
 from gearsvg.parts.spec import GearSpec
 from gearsvg.profiles.involute_spec import is_involute
@@ -50,19 +51,22 @@ MIN_WEB_PER_MODULE = 0.5
 SHIFT_SLACK = 0.01
 
 
-def tip_land_warning(spec: GearSpec, name: str = "gear") -> list[str]:
+def tip_land_warning(spec: GearSpec, name: str = "gear") -> list[Notice]:
     """Pointed teeth: the tip land, 2·ra·(β_b − inv α_a), under POINTED_TIP_LAND·m."""
     land = tip_land_mm(spec.involute)
     least = POINTED_TIP_LAND * spec.module_mm
     if land >= least:
         return []
     return [
-        f"pointed teeth: the {name}'s tip land is {fmt_mm(land)} mm, under {POINTED_TIP_LAND}·m "
-        f"= {fmt_mm(least)} mm"
+        Notice(
+            "pointed-teeth",
+            f"pointed teeth: the {name}'s tip land is {fmt_mm(land)} mm, under {POINTED_TIP_LAND}·m "
+            f"= {fmt_mm(least)} mm",
+        )
     ]
 
 
-def undercut_warning(spec: GearSpec, name: str = "gear") -> list[str]:
+def undercut_warning(spec: GearSpec, name: str = "gear") -> list[Notice]:
     """Undercut: shift x below x_min = max(ha, h_aP − ρ(1 − sin φ)) − z·sin²φ/2.
 
     x_min is negative for large tooth counts, so a negative shift above it is not undercut.
@@ -75,8 +79,11 @@ def undercut_warning(spec: GearSpec, name: str = "gear") -> list[str]:
         return []
     cut = "is drawn undercut, as the rack cuts it" if root_form(t) == "generated" else "has an arc root"
     return [
-        f"undercut: the {name} ({spec.teeth} teeth, shift {fmt_mm(t.shift)}) needs a shift of at least "
-        f"{fmt_mm(x_min)} for a rack to cut it without undercut; it {cut}"
+        Notice(
+            "undercut",
+            f"undercut: the {name} ({spec.teeth} teeth, shift {fmt_mm(t.shift)}) needs a shift of at least "
+            f"{fmt_mm(x_min)} for a rack to cut it without undercut; it {cut}",
+        )
     ]
 
 
@@ -86,7 +93,7 @@ def form_radius_mm(spec: GearSpec) -> float:
     return fl.base_radius * math.sqrt(1.0 + fl.theta_lo**2)
 
 
-def form_warning(spec: GearSpec, name: str = "gear") -> list[str]:
+def form_warning(spec: GearSpec, name: str = "gear") -> list[Notice]:
     """The involute starts above the pitch circle: a mate's tip then never meets it there."""
     if spec.internal:
         return []
@@ -94,23 +101,29 @@ def form_warning(spec: GearSpec, name: str = "gear") -> list[str]:
     if form <= pitch:
         return []
     return [
-        f"the {name}'s involute starts on a {fmt_mm(2 * form)} mm circle, above its pitch circle "
-        f"{fmt_mm(2 * pitch)} mm: a mate at the standard centre distance meets its flanks only "
-        "above the pitch point"
+        Notice(
+            "form-above-pitch",
+            f"the {name}'s involute starts on a {fmt_mm(2 * form)} mm circle, above its pitch circle "
+            f"{fmt_mm(2 * pitch)} mm: a mate at the standard centre distance meets its flanks only "
+            "above the pitch point",
+        )
     ]
 
 
-def ring_tip_warning(spec: GearSpec, name: str = "ring") -> list[str]:
+def ring_tip_warning(spec: GearSpec, name: str = "ring") -> list[Notice]:
     """A ring's tips inside its base circle: there the flanks are radial lines, not involutes."""
     if not spec.internal or spec.tip_radius_mm >= spec.involute.base_radius_mm:
         return []
     return [
-        f"the {name}'s tips ({fmt_mm(spec.tip_diameter_mm)} mm) lie inside its base circle "
-        f"({fmt_mm(spec.involute.base_diameter_mm)} mm): the flanks there are radial, not involute"
+        Notice(
+            "ring-tips",
+            f"the {name}'s tips ({fmt_mm(spec.tip_diameter_mm)} mm) lie inside its base circle "
+            f"({fmt_mm(spec.involute.base_diameter_mm)} mm): the flanks there are radial, not involute",
+        )
     ]
 
 
-def web_warnings(spec: GearSpec, name: str = "gear") -> list[str]:
+def web_warnings(spec: GearSpec, name: str = "gear") -> list[Notice]:
     """Webs under MIN_WEB_PER_MODULE·m: bore (keyway floor included) to root, holes to bore,
     holes to root, and hole to hole on the bolt circle (c·sin(π/n) − d)."""
     hub = spec.hub_holes
@@ -129,14 +142,17 @@ def web_warnings(spec: GearSpec, name: str = "gear") -> list[str]:
         if hub.holes > 1:
             webs.append(("between neighbouring holes", 2.0 * rc * math.sin(math.pi / hub.holes) - 2.0 * rh))
     return [
-        f"thin web: the {name} has {fmt_mm(w)} mm of material {where}, under {MIN_WEB_PER_MODULE}·m = "
-        f"{fmt_mm(least)} mm"
+        Notice(
+            "web",
+            f"thin web: the {name} has {fmt_mm(w)} mm of material {where}, under {MIN_WEB_PER_MODULE}·m = "
+            f"{fmt_mm(least)} mm",
+        )
         for where, w in webs
         if w < least
     ]
 
 
-def gear_warnings(spec: GearSpec, name: str = "gear") -> list[str]:
+def gear_warnings(spec: GearSpec, name: str = "gear") -> list[Notice]:
     """Every warning about one gear, in a fixed order (a ring is named "ring" by default).
 
     A gear of another tooth system has its system's own warnings

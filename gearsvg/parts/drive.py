@@ -46,7 +46,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-from gearsvg.errors import GeometryError
+from gearsvg.errors import GeometryError, Notice
 from gearsvg.geometry import ORIGIN, Contour, Mark, MarkCircle, Part, Vec, cross, polar, rotation
 from gearsvg.limits import check_range
 from gearsvg.numfmt import fmt, fmt_mm
@@ -277,7 +277,7 @@ class DriveSpec:
         return tuple(polar(rm, (2 * i + 1) * math.pi / m) for i in range(m))
 
 
-def output_hole_refusal(spec: DriveSpec) -> str | None:
+def output_hole_refusal(spec: DriveSpec) -> Notice | None:
     """Why a drive is refused because the disc's output holes (d + 2E, on the output circle)
     cut the bore, the lobes (the disc's root circle) or each other; or None."""
     k = spec.output_holes
@@ -291,20 +291,23 @@ def output_hole_refusal(spec: DriveSpec) -> str | None:
         f"{fmt_mm(2 * ro)} mm circle"
     )
     if ro - rh <= spec.bore_mm / 2.0:
-        return (
+        return Notice(
+            "output-hole",
             f"{what} cut the bore: their inner edges are {fmt_mm(2 * (ro - rh))} mm across, which "
-            f"must be more than the bore {fmt_mm(spec.bore_mm)} mm"
+            f"must be more than the bore {fmt_mm(spec.bore_mm)} mm",
         )
     if ro + rh >= root:
-        return (
+        return Notice(
+            "output-hole",
             f"{what} cut the lobes: their outer edges are {fmt_mm(2 * (ro + rh))} mm across, which "
-            f"must be less than the disc's root diameter {fmt_mm(2 * root)} mm"
+            f"must be less than the disc's root diameter {fmt_mm(2 * root)} mm",
         )
     apart = 2.0 * ro * math.sin(math.pi / k)
     if k > 1 and apart <= 2.0 * rh:
-        return (
+        return Notice(
+            "output-hole",
             f"{k} {what} cut each other: their centres are {fmt_mm(apart)} mm apart, which "
-            f"must be more than {fmt_mm(2 * rh)} mm"
+            f"must be more than {fmt_mm(2 * rh)} mm",
         )
     return None
 

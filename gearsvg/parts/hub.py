@@ -16,7 +16,7 @@ import math
 from dataclasses import dataclass
 from typing import NamedTuple
 
-from gearsvg.errors import GeometryError
+from gearsvg.errors import GeometryError, Notice, Opt
 from gearsvg.geometry import ORIGIN, Arc, Contour, Line, Segment, Vec, polar
 from gearsvg.numfmt import fmt_mm
 
@@ -50,8 +50,13 @@ def din6885_keyway(bore_mm: float) -> Keyway:
             if bore_mm <= d_max:
                 return Keyway(b, t2)
     raise ValueError(
-        f"keyway auto: DIN 6885-1 has keys for bores from {fmt_mm(DIN6885_MIN_BORE)} to "
-        f"{fmt_mm(DIN6885[-1][0])} mm, not {fmt_mm(bore_mm)} mm; give --keyway WxH"
+        Notice(
+            "keyway-auto",
+            f"keyway auto: DIN 6885-1 has keys for bores from {fmt_mm(DIN6885_MIN_BORE)} to "
+            f"{fmt_mm(DIN6885[-1][0])} mm, not {fmt_mm(bore_mm)} mm; give ",
+            Opt("keyway"),
+            " WxH",
+        )
     )
 
 

@@ -87,7 +87,7 @@ from dataclasses import dataclass, field
 from functools import lru_cache
 from typing import ClassVar
 
-from gearsvg.errors import GeometryError
+from gearsvg.errors import GeometryError, Notice
 from gearsvg.geometry import Arc, Line, Segment, Vec, mirrored_period, polar, short_arc
 from gearsvg.geometry.fitting import fit_exact
 from gearsvg.limits import check_range
@@ -516,33 +516,46 @@ def pair_backlash_mm(wheel: CycloidalSpec, pinion: CycloidalSpec) -> float:
     return wheel.circular_pitch_mm - wheel.tooth_thickness_mm - pinion.tooth_thickness_mm
 
 
-def cycloid_warnings(spec: CycloidalSpec, driving: bool | None = None) -> tuple[str, ...]:
+def cycloid_warnings(spec: CycloidalSpec, driving: bool | None = None) -> tuple[Notice, ...]:
     """What the standard does not cover, one line each.
 
     ``driving``: whether this gear drives its mate (None: as the standard has it, the wheel).
     """
-    out: list[str] = []
+    out: list[Notice] = []
     lo, hi = BS978_LEAVES
     if spec.role == "pinion" and driving:
         out.append(
-            f"the {spec.teeth}-leaf pinion drives: BS 978-2 pinions are driven, their addenda are not "
-            "conjugate to the wheel's flanks and the ratio is not constant; make the wheel drive"
+            Notice(
+                "pinion-drives",
+                f"the {spec.teeth}-leaf pinion drives: BS 978-2 pinions are driven, their addenda are not "
+                "conjugate to the wheel's flanks and the ratio is not constant; make the wheel drive",
+            )
         )
     if spec.role == "wheel" and driving is False:
         out.append(
-            f"the {spec.teeth}-tooth wheel is driven by its {spec.leaves}-leaf pinion: BS 978-2 wheels "
-            "drive, and the ratio is not constant the other way"
+            Notice(
+                "wheel-driven",
+                f"the {spec.teeth}-tooth wheel is driven by its {spec.leaves}-leaf pinion: BS 978-2 wheels "
+                "drive, and the ratio is not constant the other way",
+            )
         )
     if not lo <= spec.leaves <= hi:
         out.append(
-            f"a pinion of {spec.leaves} leaves is outside BS 978-2's {lo} to {hi}; f and fr are computed "
-            "from their definitions beyond the table"
+            Notice(
+                "outside-standard",
+                f"a pinion of {spec.leaves} leaves is outside BS 978-2's {lo} to {hi}; f and fr are computed "
+                "from their definitions beyond the table",
+            )
         )
     rlo, rhi = BS978_RATIOS
     if not rlo <= spec.ratio <= rhi:
         out.append(
-            f"ratio {fmt_mm(spec.ratio)} ({spec.wheel_teeth}/{spec.leaves}) is outside BS 978-2's "
-            f"{fmt_mm(rlo)} to {fmt_mm(rhi)}; f and fr are computed from their definitions beyond the table"
+            Notice(
+                "outside-standard",
+                f"ratio {fmt_mm(spec.ratio)} ({spec.wheel_teeth}/{spec.leaves}) is outside BS 978-2's "
+                f"{fmt_mm(rlo)} to {fmt_mm(rhi)}; f and fr are computed from their definitions "
+                "beyond the table",
+            )
         )
     return tuple(out)
 

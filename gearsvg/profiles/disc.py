@@ -97,7 +97,7 @@ from dataclasses import dataclass
 from functools import lru_cache
 from typing import NamedTuple
 
-from gearsvg.errors import GeometryError
+from gearsvg.errors import GeometryError, Notice
 from gearsvg.geometry import Segment, Vec, rotation
 from gearsvg.geometry.fitting import fit_exact
 from gearsvg.geometry.search import foot_parameter, golden_section_min
@@ -392,7 +392,7 @@ class DiscSpec:
 # --------------------------------------------------------------------------- refusals
 
 
-def loop_refusal(spec: DiscSpec) -> str | None:
+def loop_refusal(spec: DiscSpec) -> Notice | None:
     """Why a disc is refused because its pin path loops or cusps, E·N ≥ P/2; or None.
 
     The epitrochoid is regular while |P′| > 0 everywhere, R − N·E > 0 (see the module doc).
@@ -400,27 +400,29 @@ def loop_refusal(spec: DiscSpec) -> str | None:
     n, r, e = spec.pins, spec.radius_mm, spec.eccentricity_mm
     if e * n < r:
         return None
-    return (
+    return Notice(
+        "loop",
         f"eccentricity {fmt_mm(e)} mm × {n} pins = {fmt_mm(e * n)} mm must be less than the "
         f"pin circle's radius {fmt_mm(r)} mm: the disc's outline would loop; lower eccentricity "
         f"under {fmt_mm(r / n)} mm, or pins to at most {math.ceil(r / e) - 1}, or raise pin-circle "
-        f"over {fmt_mm(2 * e * n)} mm"
+        f"over {fmt_mm(2 * e * n)} mm",
     )
 
 
-def pin_spacing_refusal(spec: DiscSpec) -> str | None:
+def pin_spacing_refusal(spec: DiscSpec) -> Notice | None:
     """Why a drive is refused because its pins touch on the pin circle, P·sin(π/N) ≤ D; or None."""
     n, d, p = spec.pins, spec.pin_diameter_mm, spec.pin_circle_mm
     spacing = p * math.sin(math.pi / n)
     if spacing > d:
         return None
-    return (
+    return Notice(
+        "pin-spacing",
         f"{n} pins of {fmt_mm(d)} mm on a {fmt_mm(p)} mm pin circle touch each other: their centres "
-        f"are {fmt_mm(spacing)} mm apart, which must be more than the pin diameter {fmt_mm(d)} mm"
+        f"are {fmt_mm(spacing)} mm apart, which must be more than the pin diameter {fmt_mm(d)} mm",
     )
 
 
-def offset_refusal(spec: DiscSpec) -> str | None:
+def offset_refusal(spec: DiscSpec) -> Notice | None:
     """Why a disc is refused because its outline, the pin path's parallel at Rr + C, would cross
     itself: Rr + C ≥ ρ_min, the pin path's smallest radius of curvature; or None.  Asks a
     regular pin path (:func:`loop_refusal` first)."""
@@ -428,11 +430,12 @@ def offset_refusal(spec: DiscSpec) -> str | None:
     d = spec.offset_distance_mm
     if d < rho:
         return None
-    return (
+    return Notice(
+        "offset",
         f"pin radius {fmt_mm(spec.pin_radius_mm)} mm + clearance {fmt_mm(spec.clearance_mm)} mm "
         f"= {fmt_mm(d)} mm must be less than the pin path's smallest radius of curvature "
         f"{fmt_mm(rho)} mm, or the disc's outline crosses itself; lower pin-diameter or "
-        "eccentricity"
+        "eccentricity",
     )
 
 

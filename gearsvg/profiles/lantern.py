@@ -63,7 +63,7 @@ from dataclasses import dataclass
 from functools import lru_cache
 from typing import ClassVar
 
-from gearsvg.errors import GeometryError
+from gearsvg.errors import GeometryError, Notice
 from gearsvg.geometry import ORIGIN, Arc, Contour, Segment, Vec, mirrored_period, polar, short_arc
 from gearsvg.geometry.fitting import fit_exact
 from gearsvg.limits import DEFAULT_BACKLASH_PER_MODULE, check_range
@@ -460,14 +460,17 @@ def meshing_pin_centres(spec: LanternSpec, wheel_turn: float = 0.0) -> tuple[Vec
     return tuple(centre + p for p in pin_centres(spec, first))
 
 
-def lantern_warnings(spec: LanternSpec) -> tuple[str, ...]:
+def lantern_warnings(spec: LanternSpec) -> tuple[Notice, ...]:
     """What would make the pair run badly, one line each: a contact ratio below 1 (a pin leaves
     its tooth before the next pin meets the next tooth, and the drive jerks)."""
     cr = spec.contact_ratio
     if cr < 1.0:
         return (
-            f"contact ratio {cr:.3f} is below 1: each pin leaves its tooth before the next engages; "
-            "use more wheel teeth, more pins or smaller pins",
+            Notice(
+                "contact-ratio",
+                f"contact ratio {cr:.3f} is below 1: each pin leaves its tooth before the next engages; "
+                "use more wheel teeth, more pins or smaller pins",
+            ),
         )
     return ()
 

@@ -15,6 +15,7 @@ from typing import TYPE_CHECKING, Any
 from gearsvg.profiles.system import OptionDecl, ToothSpec, ToothSystem
 
 if TYPE_CHECKING:
+    from gearsvg.errors import Notice
     from gearsvg.geometry import Contour
     from gearsvg.profiles.period import CurvePiece
     from gearsvg.profiles.system import PeriodLike
@@ -127,6 +128,6 @@ def profile_holes(spec: ToothSpec, offset_mm: float = 0.0) -> tuple[Contour, ...
     return system_of(spec).holes(spec, offset_mm)
 
 
-def warnings_of(spec: ToothSpec, driving: bool | None = None) -> tuple[str, ...]:
+def warnings_of(spec: ToothSpec, driving: bool | None = None) -> tuple[Notice, ...]:
     """What the tooth system's own rules say about this gear (the involute's are in parts)."""
     return system_of(spec).warnings(spec, driving)

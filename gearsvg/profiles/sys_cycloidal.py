@@ -10,6 +10,7 @@ from typing import TYPE_CHECKING, Any
 from gearsvg.profiles.system import COMMON_LABELS, Mesh, OptionDecl, Value
 
 if TYPE_CHECKING:
+    from gearsvg.errors import Notice
     from gearsvg.geometry import Contour
     from gearsvg.profiles.cycloid import CycloidalSpec
     from gearsvg.profiles.period import CurvePiece, Period
@@ -105,7 +106,7 @@ class CycloidalSystem:
     def holes(self, spec: CycloidalSpec, offset_mm: float = 0.0) -> tuple[Contour, ...]:
         return ()
 
-    def warnings(self, spec: CycloidalSpec, driving: bool | None = None) -> tuple[str, ...]:
+    def warnings(self, spec: CycloidalSpec, driving: bool | None = None) -> tuple[Notice, ...]:
         from gearsvg.profiles.cycloid import cycloid_warnings
 
         return cycloid_warnings(spec, driving)

@@ -15,6 +15,7 @@ from gearsvg.numfmt import fmt
 from gearsvg.profiles.system import COMMON_LABELS, TOOTH_OPTIONS, Mesh, OptionDecl, Value
 
 if TYPE_CHECKING:
+    from gearsvg.errors import Notice
     from gearsvg.geometry import Contour
     from gearsvg.profiles.involute_spec import InvoluteSpec
     from gearsvg.profiles.period import CurvePiece
@@ -82,7 +83,7 @@ class InvoluteSystem:
     def holes(self, spec: InvoluteSpec, offset_mm: float = 0.0) -> tuple[Contour, ...]:
         return ()
 
-    def warnings(self, spec: InvoluteSpec, driving: bool | None = None) -> tuple[str, ...]:
+    def warnings(self, spec: InvoluteSpec, driving: bool | None = None) -> tuple[Notice, ...]:
         """None here: the involute's warnings read the gear's body too (gearsvg.parts.checks)."""
         return ()
 

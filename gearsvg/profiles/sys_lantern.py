@@ -10,6 +10,7 @@ from gearsvg.profiles.sys_cycloidal import ROLE, choose_role
 from gearsvg.profiles.system import COMMON_LABELS, Mesh, OptionDecl, Value
 
 if TYPE_CHECKING:
+    from gearsvg.errors import Notice
     from gearsvg.geometry import Contour
     from gearsvg.profiles.lantern import LanternDisc, LanternSpec
     from gearsvg.profiles.period import CurvePiece, Period
@@ -105,7 +106,7 @@ class LanternSystem:
 
         return lantern_disc_holes(spec, offset_mm) if isinstance(spec, LanternDisc) else ()
 
-    def warnings(self, spec: Lantern, driving: bool | None = None) -> tuple[str, ...]:
+    def warnings(self, spec: Lantern, driving: bool | None = None) -> tuple[Notice, ...]:
         from gearsvg.profiles.lantern import LanternDisc, lantern_warnings
 
         return () if isinstance(spec, LanternDisc) else lantern_warnings(spec)

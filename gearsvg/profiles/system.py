@@ -12,6 +12,7 @@ from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any, NamedTuple, Protocol, runtime_checkable
 
 if TYPE_CHECKING:
+    from gearsvg.errors import Notice
     from gearsvg.geometry import Contour, Segment
     from gearsvg.profiles.period import CurvePiece
 
@@ -185,7 +186,7 @@ class ToothSystem(Protocol):
         """Holes the teeth need themselves (a lantern's pin holes), CW, offset into the waste."""
         ...
 
-    def warnings(self, spec: Any, driving: bool | None = None) -> tuple[str, ...]:
+    def warnings(self, spec: Any, driving: bool | None = None) -> tuple[Notice, ...]:
         """What the system's own rules say about this gear (``driving``: in a pair, whether it
         drives; None: alone)."""
         ...
