@@ -144,3 +144,21 @@ def test_thin_webs_warn(spec: GearSpec, where: str) -> None:
 def test_a_sound_hub_does_not_warn() -> None:
     hub = HubSpec(holes=4, hole_diameter_mm=4, hole_circle_mm=40)
     assert "thin web" not in kinds(GearSpec(module_mm=2, teeth=40, bore_mm=10, hub=hub))
+
+
+# --------------------------------------------------------------------------- causes
+
+
+@pytest.mark.parametrize(
+    ("spec", "cause"),
+    [
+        (GearSpec(module_mm=2, teeth=8), "undercut"),
+        (GearSpec(module_mm=1, teeth=12, shift=0.8), "pointed-teeth"),
+        (GearSpec(module_mm=1, teeth=20, bore_mm=17.4), "web"),
+        (GearSpec(module_mm=1, teeth=12, internal=True), "ring-tips"),
+    ],
+    ids=["undercut", "pointed", "web", "ring-tips"],
+)
+def test_each_warning_carries_its_cause(spec: GearSpec, cause: str) -> None:
+    """What a warning is about is data beside its text, not to be found by reading it."""
+    assert cause in [w.cause for w in gear_warnings(spec)], gear_warnings(spec)

@@ -38,3 +38,28 @@ def test_a_pair_prints_its_mesh() -> None:
     # The exact backlash equation (tests/oracle.py), not the first-order 190 + jt/(2·tan φ).
     a = working_center_distance(5.0, 24, 52, 20.0, jt=0.2)
     assert doc["mesh"]["center_distance_mm"] == pytest.approx(a, abs=1e-6)
+
+
+@pytest.mark.parametrize(
+    ("args", "text"),
+    [
+        (
+            ["-m", "1", "-z", "24", "--mate", "36", "--internal", "-a", "14.5"],
+            "involute interference: the ring's",
+        ),
+        (
+            ["--profile", "lantern", "-m", "1", "-z", "30", "--mate", "6", "--backlash", "0"],
+            "wheel: contact ratio",
+        ),
+        (["-m", "1", "-z", "6"], "undercut: the gear (6 teeth"),
+    ],
+    ids=["involute-mate", "lantern-mate", "alone"],
+)
+def test_warnings_go_to_standard_error_as_every_command_gives_them(args: list[str], text: str) -> None:
+    """``Warning: ...`` lines on standard error, the table alone on standard output."""
+    r = run("info", *args)
+    assert r.code == 0, r.err
+    lines = r.err.strip().splitlines()
+    assert lines and all(line.startswith("Warning: ") for line in lines), r.err
+    assert any(text in line for line in lines), r.err
+    assert "arning" not in r.out

@@ -29,3 +29,97 @@ def test_a_written_file_replaces_the_old_one_whole(tmp_path: Path) -> None:
     out.write_text("old")
     assert run("gear", "-m", "2", "-z", "20", "-o", str(out)).code == 0
     assert out.read_bytes().startswith(b"<?xml") and not list(tmp_path.glob("*.tmp*"))
+
+
+# --------------------------------------------------------------------------- messages
+
+
+def test_render_names_the_options_of_the_command_with_dashes() -> None:
+    from gearsvg.cli.jobs import render
+    from gearsvg.errors import GeometryError, Notice, Opt
+
+    n = Notice("touching", "give ", Opt("sheet"), " or ", Opt("backlash"))
+    assert render(n) == "give --sheet or --backlash"
+    assert render(n, frozenset({"sheet"})) == "give --sheet or backlash"
+    e = GeometryError(n, (("lower", "module"), ("raise", "teeth")))
+    assert render(e, frozenset({"sheet", "teeth"})) == "give --sheet or backlash; raise teeth"
+    assert render(ValueError(n)) == "give --sheet or --backlash"
+    assert render(ValueError("plain")) == "plain"
+
+
+def test_no_hidden_state_in_the_jobs() -> None:
+    """The command's options and batch's warning prefix are passed, not held in ContextVars."""
+    from contextvars import ContextVar
+
+    import gearsvg.cli.jobs as jobs
+
+    assert not [name for name, v in vars(jobs).items() if isinstance(v, ContextVar)]
+
+
+def _command_options(name: str) -> set[str]:
+    import click
+
+    from gearsvg.cli import cli
+
+    command = cli.get_command(click.Context(cli), name)
+    assert command is not None
+    return {o[2:] for p in command.params for o in p.opts if o.startswith("--")}
+
+
+#: Runs whose warnings or refusals name options, with the option each must name.
+MESSAGES = [
+    pytest.param(
+        ["pair", "-m", "2", "-z", "8", "--mate", "40", "--root", "arc"],
+        "allow-collision",
+        id="pair-collision",
+    ),
+    pytest.param(
+        ["pair", "-m", "2", "-z", "8", "--mate", "10", "--rack", "--root", "arc"],
+        "allow-collision",
+        id="rack-collision",
+    ),
+    pytest.param(
+        ["pair", "-m", "2", "-z", "12", "--mate", "10", "--rack", "--backlash", "0"],
+        "sheet",
+        id="rack-touching",
+    ),
+    pytest.param(
+        ["pair", "-m", "1", "-z", "10", "--mate", "12", "--plate", "--axle", "12"], "axle", id="plate-axle"
+    ),
+    pytest.param(
+        ["gear", "-m", "2", "-z", "200", "--bore", "300", "--keyway", "auto"], "keyway", id="keyway-auto"
+    ),
+    pytest.param(
+        ["gear", "-m", "1", "-z", "20", "--tolerance", "1e-6", "--precision", "5"],
+        "precision",
+        id="precision",
+    ),
+    pytest.param(
+        ["info", "-m", "1", "-z", "24", "--mate", "36", "--internal", "-a", "14.5"], None, id="info-mate"
+    ),
+]
+
+
+@pytest.mark.parametrize(("argv", "named"), MESSAGES)
+def test_every_option_a_message_names_is_one_the_command_has(
+    argv: list[str], named: str | None, tmp_path: Path
+) -> None:
+    """Warnings and refusals go to standard error (``Warning:``/``Error:`` lines), and every
+    ``--option`` they name is an option of the command that printed them."""
+    import re
+
+    r = run(*argv, "-o", str(tmp_path / "x.svg")) if argv[0] != "info" else run(*argv)
+    lines = r.err.strip().splitlines()
+    assert lines and all(line.startswith(("Warning: ", "Error: ", "Usage: ", "Try ")) for line in lines), (
+        r.err
+    )
+    assert "warning:" not in r.out
+    said = set(
+        re.findall(
+            r"(?<![\w-])--([a-z][a-z0-9-]*)",
+            "\n".join(line for line in lines if line.startswith(("Warning", "Error"))),
+        )
+    )
+    assert said <= _command_options(argv[0]), said
+    if named is not None:
+        assert named in said, r.err

@@ -327,3 +327,34 @@ def test_skipping_points_by_their_depth_bound_changes_nothing(
     quick = mesh_report(pair)
     monkeypatch.setattr(OutlineIndex, "depth_bound", lambda self, r, internal: math.inf)
     assert mesh_report(pair) == quick
+
+
+@pytest.mark.parametrize(
+    ("pair", "cause", "text"),
+    [
+        (
+            lambda: make_pair(GearSpec(module_mm=2, teeth=8, root="arc"), 40),
+            "tip-interference",
+            "tip interference: ",
+        ),
+        (lambda: pair_of(5, 30, 36, internal=True), "collision", "the drawn outlines collide by up to"),
+        (
+            lambda: pair_of(1, 24, 36, a=14.5, internal=True),
+            "involute-interference",
+            "involute interference: ",
+        ),
+    ],
+    ids=["tip", "tips-interfere", "involute"],
+)
+def test_the_collision_cause_is_the_warning_it_was_built_from(pair, cause: str, text: str) -> None:  # type: ignore[no-untyped-def]
+    """The cause a refusal quotes is data (its code and words), chosen when the warning is made."""
+    rep = mesh_report(pair())
+    assert rep.collision_mm > 0.0
+    assert rep.collision_cause is not None and rep.collision_cause.cause == cause
+    assert rep.collision_cause.startswith(text) and ", and the drawn" not in rep.collision_cause
+    assert any(w.cause == cause and w.startswith(rep.collision_cause) for w in rep.warnings)
+
+
+def test_a_pair_that_clears_has_no_collision_cause() -> None:
+    rep = mesh_report(pair_of(5, 24, 52))
+    assert rep.collision_mm == 0.0 and rep.collision_cause is None

@@ -84,3 +84,13 @@ def test_a_rack_pair_laid_out_touching_is_refused_by_the_layout_rule(tmp_path: P
         "needs between them: give --sheet to lay them out apart, or more backlash"
     )
     assert list(tmp_path.iterdir()) == []
+
+
+def test_the_rack_collision_cause_is_data() -> None:
+    from gearsvg.assembly.rack_pair import rack_collision_refusal
+
+    rep = rack_report(make_rack_pair(GearSpec(module_mm=2, teeth=8, root="arc"), 10, 0.08))
+    assert rep.collision_cause is not None and rep.collision_cause.cause == "tip-interference"
+    refusal = rack_collision_refusal(rep)
+    assert refusal is not None and refusal.cause == "collision" and refusal.options == ("allow-collision",)
+    assert f"({rep.collision_cause})" in refusal
