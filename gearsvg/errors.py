@@ -66,6 +66,12 @@ class Notice(str):
     def __repr__(self) -> str:
         return f"Notice({self.cause!r}, {', '.join(map(repr, self.parts))})"
 
+    @classmethod
+    def of(cls, text: str, cause: str = "") -> Notice:
+        """``text`` as a Notice: itself if it is one, else one of ``cause`` (a tooth system
+        registered from outside may give its warnings as plain strings)."""
+        return text if isinstance(text, Notice) else cls(cause, text)
+
     @property
     def options(self) -> tuple[str, ...]:
         """The options it names, in order."""

@@ -123,3 +123,13 @@ def test_no_string_in_the_library_writes_dashes() -> None:
             if isinstance(text, str) and id(node) not in allowed and re.search(r"--[a-z]", text):
                 found.append(f"{path.relative_to(package)}:{node.lineno}: {node.value!r}")
     assert not found, found
+
+
+def test_a_plain_warning_becomes_a_notice_with_no_cause() -> None:
+    """A tooth system from outside may give its warnings as plain strings."""
+    from gearsvg.errors import Notice
+
+    n = Notice("web", "thin web")
+    assert Notice.of(n) is n
+    plain = Notice.of("straight flanks are not conjugate")
+    assert plain == "straight flanks are not conjugate" and plain.cause == "" and plain.options == ()

@@ -128,7 +128,7 @@ def profile_mesh_report(
         for w in warnings_of(g.tooth, driving):
             if w not in seen:
                 seen.add(w)
-                unique.append(w.prefixed(f"{name}: "))
+                unique.append(Notice.of(w).prefixed(f"{name}: "))
     tol = OVERLAP_TOLERANCE_PER_MODULE * pair.pinion.module_mm
     at_rest, sweep = rotation_overlap(pair, sweep_steps_per_pitch)
     if sweep > tol:

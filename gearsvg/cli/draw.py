@@ -36,7 +36,7 @@ from gearsvg.cli.options import (
     size_options,
 )
 from gearsvg.cli.profile import build_spec
-from gearsvg.errors import GeometryError
+from gearsvg.errors import GeometryError, Notice
 from gearsvg.numfmt import fmt_mm
 
 if TYPE_CHECKING:
@@ -183,7 +183,7 @@ def report_mesh(
     touching = touching_refusal(rep, pair.pinion.module_mm, names) if in_mesh else None
     if touching is not None:
         raise Refusal(GeometryError(touching))
-    say(w.prefixed(mesh_prefix(names)) for w in rep.warnings)
+    say(Notice.of(w).prefixed(mesh_prefix(names)) for w in rep.warnings)
     return rep
 
 

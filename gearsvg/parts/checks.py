@@ -159,7 +159,7 @@ def gear_warnings(spec: GearSpec, name: str = "gear") -> list[Notice]:
     (gearsvg.profiles.registry.warnings_of) in place of the involute's, and the same webs.
     """
     if not is_involute(spec.tooth):
-        return list(warnings_of(spec.tooth)) + web_warnings(spec, name)
+        return [Notice.of(w) for w in warnings_of(spec.tooth)] + web_warnings(spec, name)
     if spec.internal and name == "gear":
         name = "ring"
     return (
