@@ -535,3 +535,16 @@ def test_one_entry_is_enough(tmp_path: Path) -> None:
     code, _, err, _ = run("batch", "parts.toml", cwd=tmp_path)
     assert code == 0, err
     assert "Error" not in err and (tmp_path / "good.svg").exists()
+
+
+def test_an_entry_refused_as_it_is_drawn_keeps_the_advice_its_command_can_follow(tmp_path: Path) -> None:
+    """The job renders its refusal with its own command's options (a pair's --backlash), not
+    with batch's, which has none of them."""
+    write_toml(
+        tmp_path,
+        '[[pair]]\nname = "loose"\noutput = "p.svg"\nmodule = 1\nteeth = 20\nmate = 20\nbacklash = 2\n',
+    )
+    code, _, err, _ = run("batch", "parts.toml", cwd=tmp_path)
+    assert code == 1
+    assert "pair 'loose': the gears do not mesh" in err
+    assert "; lower backlash or shift or mate-shift" in err, err

@@ -169,6 +169,8 @@ class Job:
                 return self.make(say)
         except Refusal as r:
             raise Refusal(r.error, self.options) from None
+        except GeometryError as e:
+            raise Refusal(e, self.options) from None
 
     def run(self) -> None:
         """Make the bytes and write them: atomically to the file, or to standard output."""
