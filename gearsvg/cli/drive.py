@@ -14,7 +14,7 @@ from typing import TYPE_CHECKING, Any, TypeVar
 import click
 from click.core import ParameterSource
 
-from gearsvg.cli.jobs import DrawingCommand, Job, Output, check_animate, library
+from gearsvg.cli.jobs import DrawingCommand, Job, Output, Say, check_animate, library
 from gearsvg.cli.options import (
     DRIVE_INFO_OPTIONS,
     OPTIONS,
@@ -223,7 +223,7 @@ def cycloidal_drive(
         output_bore_mm=output_bore_mm,
     )
 
-    def make() -> bytes:
+    def make(_: Say) -> bytes:
         from gearsvg.assembly.drive import drive_motion, drive_selection
 
         if animate:
