@@ -49,7 +49,7 @@ _CUBIC_WEIGHTS = np.array([_weights(i / CUBIC_SAMPLES) for i in range(CUBIC_SAMP
 def contour_points(contour: object) -> np.ndarray:
     """The contour's points, (n, 2): each line's start, each arc's chord ends, and
     CUBIC_SAMPLES points per cubic at t = i/CUBIC_SAMPLES, the cubics evaluated with numpy in
-    the operations of :func:`tests.oracle.cubic_point`, in its order: the same bits (test_mesh)."""
+    the operations of :func:`tests.oracle.cubic_point`, in its order: the same bits (test_involute_mesh)."""
     runs: list[np.ndarray] = []
     w = _CUBIC_WEIGHTS
     for piece in pieces_of(contour):

@@ -6,7 +6,7 @@ import re
 
 import pytest
 
-from gearsvg.assembly.mesh import make_pair
+from gearsvg.assembly.involute_mesh import make_pair
 from gearsvg.assembly.pair import pair_motion
 from gearsvg.parts.spec import GearSpec
 from gearsvg.writers.animate import to_animated_svg

@@ -44,7 +44,7 @@ import numpy as np
 import pytest
 from click.testing import CliRunner
 
-from gearsvg.assembly.mesh import make_pair
+from gearsvg.assembly.involute_mesh import make_pair
 from gearsvg.assembly.pair import pair_placement
 from gearsvg.assembly.placed import Placed, placed_contours
 from gearsvg.assembly.planetary import make_planetary, planetary_placement

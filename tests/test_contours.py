@@ -49,7 +49,7 @@ def _closed_copies(period: tuple, count: int, pitch: float) -> Contour:  # type:
 def test_patterned_is_closed_of_the_turned_copies(kw: dict, offset: float) -> None:  # type: ignore[type-arg]
     """Contour.patterned gives bit for bit what closed() makes of the turned copies."""
     from gearsvg.parts.spec import GearSpec
-    from gearsvg.profiles.tooth import tooth_period
+    from gearsvg.profiles.involute_tooth import tooth_period
 
     spec = GearSpec(**kw)
     period = tooth_period(spec.tooth, offset)
@@ -122,7 +122,7 @@ def test_tooth_periods_chain_exactly(kw: dict, offset: float) -> None:  # type: 
     """An involute period keeps the Period promise (gearsvg.profiles.period): each segment's end
     is the next one's start and the last end the first start turned, as the same floats."""
     from gearsvg.parts.spec import GearSpec
-    from gearsvg.profiles.tooth import tooth_period
+    from gearsvg.profiles.involute_tooth import tooth_period
 
     period = tooth_period(GearSpec(**kw).tooth, offset)
     assert _chains_exactly(period.segments, period.pitch_angle)

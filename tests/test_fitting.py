@@ -155,7 +155,7 @@ def test_fit_exact_stays_on_the_curve(kind: str, tolerance: float) -> None:
     """fit_exact on an involute flank, measured with the closed-form deviation (not the fit's
     own estimate): within the tolerance, ends and end tangents exact, joints shared."""
     from gearsvg.geometry.fitting import fit_exact
-    from gearsvg.profiles.tooth import Flank
+    from gearsvg.profiles.involute_tooth import Flank
 
     flank = Flank(base_radius=20.0, origin=0.3, theta_lo=0.05, theta_hi=0.6)
     segs = fit_exact(flank, flank.theta_lo, flank.theta_hi, kind, tolerance)

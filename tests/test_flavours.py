@@ -11,7 +11,7 @@ import shapely
 from click.testing import CliRunner
 from shapely.geometry import Polygon
 
-from gearsvg.assembly.mesh import make_pair
+from gearsvg.assembly.involute_mesh import make_pair
 from gearsvg.assembly.pair import pair_parts
 from gearsvg.assembly.sheet import Sheet, pack
 from gearsvg.cli import cli

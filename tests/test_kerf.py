@@ -16,7 +16,7 @@ import shapely
 import shapely.prepared
 from shapely.geometry import LineString, Point, Polygon
 
-from gearsvg.assembly.mesh import make_pair
+from gearsvg.assembly.involute_mesh import make_pair
 from gearsvg.assembly.pair import pair_parts, pair_placement
 from gearsvg.assembly.placed import placed_part
 from gearsvg.assembly.plate import PlateSpec

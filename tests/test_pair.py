@@ -6,7 +6,7 @@ import math
 
 import pytest
 
-from gearsvg.assembly.mesh import make_pair, shifts_for_distance
+from gearsvg.assembly.involute_mesh import make_pair, shifts_for_distance
 from gearsvg.parts.spec import GearSpec
 from tests.meshcheck import rotate
 from tests.oracle import (

@@ -17,8 +17,8 @@ from gearsvg.geometry.vectors import rotation
 from gearsvg.profiles.cycloid import CycloidalSpec, cycloid_period
 from gearsvg.profiles.disc import DiscSpec, disc_period
 from gearsvg.profiles.involute_spec import InvoluteSpec
+from gearsvg.profiles.involute_tooth import tooth_period
 from gearsvg.profiles.lantern import LanternSpec, lantern_wheel_period
-from gearsvg.profiles.tooth import tooth_period
 
 PERIODS = [
     pytest.param(

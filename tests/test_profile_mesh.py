@@ -1,4 +1,4 @@
-"""Proof by rotation for cycloidal and lantern pairs, as tests/test_mesh.py does for involutes.
+"""Proof by rotation for cycloidal and lantern pairs, as tests/test_involute_mesh.py does for involutes.
 
 The drawn outlines (shapely polygons, tests/meshcheck.py) are set as ``pair`` draws them; the
 driving wheel turns through a whole pitch and the driven gear follows at the exact ratio.  At
@@ -165,7 +165,7 @@ def test_the_sweep_looks_at_every_point_that_can_reach_the_mate(
     far side: the 60/8 pinion's roots were never looked at, and the least gap read 0.318 mm
     where it is 0.270 mm.)"""
     from gearsvg.assembly import profile_mesh
-    from gearsvg.assembly.mesh import OutlineIndex
+    from gearsvg.assembly.meshing import OutlineIndex
 
     profile, m, z, mate, kw = PAIRS[name]
     pair = build_profile_pair(profile, m, z, mate, **kw)

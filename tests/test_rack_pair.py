@@ -7,7 +7,7 @@ from pathlib import Path
 import pytest
 from click.testing import CliRunner
 
-from gearsvg.assembly.mesh import make_pair, mesh_report
+from gearsvg.assembly.involute_mesh import make_pair, mesh_report
 from gearsvg.assembly.rack_pair import make_rack_pair, rack_pair_parts, rack_report
 from gearsvg.cli import cli
 from gearsvg.parts.spec import GearSpec

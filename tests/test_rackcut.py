@@ -18,8 +18,8 @@ from gearsvg.parts.gear import toothed_contour
 from gearsvg.parts.rack import RackSpec, rack_contour
 from gearsvg.parts.spec import GearSpec
 from gearsvg.profiles.involute_spec import InvoluteSpec
+from gearsvg.profiles.involute_tooth import root_form, tooth_period
 from gearsvg.profiles.rackcut import FILLET_TOLERANCE_PER_MODULE, undercut_free_shift
-from gearsvg.profiles.tooth import root_form, tooth_period
 from tests.meshcheck import contour_points
 from tests.oracle import (
     angle_between_deg,

@@ -184,9 +184,9 @@ def test_an_svg_batch_loads_neither_ezdxf_nor_numpy(tmp_path: Path) -> None:
 def test_the_geometry_core_imports_no_io_library(tmp_path: Path) -> None:
     code = (
         "import json, sys\n"
-        "import gearsvg, gearsvg.geometry, gearsvg.profiles.tooth, gearsvg.profiles.rackcut\n"
-        "import gearsvg.parts.spec, gearsvg.parts.gear, gearsvg.parts.rack, gearsvg.parts.accuracy\n"
-        "import gearsvg.assembly.mesh, gearsvg.assembly.pair, gearsvg.assembly.planetary\n"
+        "import gearsvg, gearsvg.geometry, gearsvg.profiles.involute_tooth, gearsvg.profiles.rackcut\n"
+        "import gearsvg.parts.spec, gearsvg.parts.gear, gearsvg.parts.rack, gearsvg.parts.involute_accuracy\n"
+        "import gearsvg.assembly.involute_mesh, gearsvg.assembly.pair, gearsvg.assembly.planetary\n"
         "from gearsvg.parts.spec import GearSpec\n"
         "from gearsvg.parts.gear import gear_drawing\n"
         "gear_drawing(GearSpec(module_mm=3, teeth=17))\n"

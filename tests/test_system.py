@@ -155,9 +155,9 @@ CONCRETE = (
     "gearsvg.profiles.lantern",
     "gearsvg.profiles.bs978",
     "gearsvg.profiles.epicycloid",
-    "gearsvg.profiles.sys_cycloidal",
-    "gearsvg.profiles.sys_lantern",
-    "gearsvg.profiles.sys_involute",
+    "gearsvg.profiles.cycloidal_system",
+    "gearsvg.profiles.lantern_system",
+    "gearsvg.profiles.involute_system",
 )
 OUTSIDE = ("gearsvg.parts", "gearsvg.assembly", "gearsvg.cli", "gearsvg.writers")
 

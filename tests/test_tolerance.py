@@ -25,7 +25,7 @@ from gearsvg.cli import cli
 from gearsvg.geometry.search import golden_section_min
 from gearsvg.parts.gear import toothed_contour
 from gearsvg.parts.spec import GearSpec
-from gearsvg.profiles.tooth import root_form, tooth_period
+from gearsvg.profiles.involute_tooth import root_form, tooth_period
 from tests.dxfio import read_dxf
 from tests.oracle import ExactGear, pieces_of, rack_envelope, sample_pieces
 

@@ -13,7 +13,8 @@ from __future__ import annotations
 import math
 from typing import Any, Protocol
 
-from gearsvg.assembly.mesh import MeshReport, PairSpec, make_pair, mesh_report, shifts_for_distance
+from gearsvg.assembly.involute_mesh import make_pair, mesh_report, shifts_for_distance
+from gearsvg.assembly.meshing import MeshReport, PairSpec
 from gearsvg.assembly.placed import Placed, mark_arm, motion_of, placed_part
 from gearsvg.assembly.plate import PLATE_GAP_MM, PlateSpec, plate_contours
 from gearsvg.errors import GeometryError
@@ -112,8 +113,8 @@ def build_pair(
 
     ``mate_shift`` may be ``"auto"``: the mate's least shift without undercut, with the
     pinion's proportions.  With ``center_distance_mm`` both shifts are solved for
-    (:func:`~gearsvg.assembly.mesh.shifts_for_distance`) and replace the pinion's and the
-    mate's; the backlash defaults to 0.04·m (:func:`~gearsvg.assembly.mesh.make_pair`).
+    (:func:`~gearsvg.assembly.involute_mesh.shifts_for_distance`) and replace the pinion's and the
+    mate's; the backlash defaults to 0.04·m (:func:`~gearsvg.assembly.involute_mesh.make_pair`).
     """
     if center_distance_mm is not None:
         jt = DEFAULT_BACKLASH_PER_MODULE * pinion.module_mm if backlash_mm is None else backlash_mm
@@ -147,7 +148,7 @@ def pair_words(gear: str | None, internal: bool, distance_given: bool) -> dict[s
     The mate's teeth are ``mate``, its shift ``mate-shift``; it takes its module, pressure
     angle, root and rack tip from the pinion but keeps the standard addendum, dedendum and
     fillet, which nothing of the pair changes.  With a centre distance, it chooses the shifts
-    (:func:`~gearsvg.assembly.mesh.shifts_for_distance`): the mate's, and an external
+    (:func:`~gearsvg.assembly.involute_mesh.shifts_for_distance`): the mate's, and an external
     pinion's, grow with it; a ring's pinion keeps its least undercut-free shift.
     """
     shift = "center-distance" if distance_given else None
@@ -165,7 +166,7 @@ def pair_words(gear: str | None, internal: bool, distance_given: bool) -> dict[s
 
 
 def pair_report(pair: PairSpec, names: tuple[str, str] | None = None) -> MeshReport:
-    """The mesh report of any pair: the involute's (gearsvg.assembly.mesh.mesh_report), or the
+    """The mesh report of any pair: the involute's (gearsvg.assembly.involute_mesh.mesh_report), or the
     rotation check of the other tooth systems (gearsvg.assembly.profile_mesh)."""
     if not pair.pinion.system.needs_mate:
         return mesh_report(pair, names)

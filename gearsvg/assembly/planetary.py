@@ -11,7 +11,8 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-from gearsvg.assembly.mesh import DEFAULT_BACKLASH_PER_MODULE, PairSpec, make_pair
+from gearsvg.assembly.involute_mesh import DEFAULT_BACKLASH_PER_MODULE, make_pair
+from gearsvg.assembly.meshing import PairSpec
 from gearsvg.assembly.placed import Placed, motion_of, placed_part
 from gearsvg.geometry import ORIGIN, Drawing, MarkLine, Motion, Part, polar
 from gearsvg.limits import LIMITS

@@ -1,6 +1,6 @@
 """The mesh check of a cycloidal or lantern pair: the drawn outlines turned through a pitch.
 
-Simpler than the involute's (gearsvg.assembly.mesh.mesh_report, which has a line of action):
+Simpler than the involute's (gearsvg.assembly.involute_mesh.mesh_report, which has a line of action):
 the pair is set as drawn (gearsvg.assembly.pair.pair_placement), the driver turns through one
 of its pitches in steps and the driven gear by the exact ratio, and at each step the deepest
 penetration of either drawn outline into the other is measured, as the involute's sweep does.
@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import math
 
-from gearsvg.assembly.mesh import (
+from gearsvg.assembly.meshing import (
     OVERLAP_TOLERANCE_PER_MODULE,
     Material,
     MeshReport,
@@ -33,7 +33,7 @@ __all__ = ["contact_ratio_of", "profile_mesh_dimensions", "profile_mesh_report",
 
 class _Pins:
     """A gear's pins (the circles of its tooth system's holes, a lantern's), as material that
-    gearsvg.assembly.mesh.deepest looks points up in."""
+    gearsvg.assembly.involute_mesh.deepest looks points up in."""
 
     def __init__(self, holes: tuple[Contour, ...]) -> None:
         self.pins: list[tuple[Vec, float]] = []
@@ -71,7 +71,7 @@ class _Body:
     def deepest(
         self, points: list[Vec], place: tuple[float, float, Vec, Vec, float, float], worst: float
     ) -> float:
-        """max(worst, the deepest of ``points`` placed as gearsvg.assembly.mesh.deepest does)."""
+        """max(worst, the deepest of ``points`` placed as gearsvg.assembly.involute_mesh.deepest does)."""
         return deepest(points, place, self.material, False, worst)
 
 

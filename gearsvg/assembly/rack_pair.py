@@ -11,12 +11,12 @@ import math
 from dataclasses import dataclass
 from typing import NamedTuple
 
-from gearsvg.assembly.mesh import (
+from gearsvg.assembly.involute_mesh import (
     BACKLASH_METHODS,
     DEFAULT_BACKLASH_PER_MODULE,
     MIN_CONTACT_RATIO,
-    OVERLAP_TOLERANCE_PER_MODULE,
 )
+from gearsvg.assembly.meshing import OVERLAP_TOLERANCE_PER_MODULE
 from gearsvg.assembly.placed import Placed, placed_part
 from gearsvg.errors import GeometryError
 from gearsvg.geometry import ORIGIN, Part
@@ -25,7 +25,7 @@ from gearsvg.parts.checks import gear_warnings
 from gearsvg.parts.gear import judged_as_drawn_by_default, toothed_contour
 from gearsvg.parts.rack import ISO53, RackSpec, rack_part, rack_profile
 from gearsvg.parts.spec import GearSpec
-from gearsvg.profiles.tooth import root_form, tooth_period
+from gearsvg.profiles.involute_tooth import root_form, tooth_period
 
 
 @dataclass(frozen=True)

@@ -89,7 +89,7 @@ def accuracy(
     if mate is not None:
         raise click.UsageError(f"--mate applies to --profile {mate_systems()}")
     spec = build_spec(**gear_kw, tolerance_mm=tolerance_mm, curves=curves)
-    from gearsvg.parts.accuracy import accuracy_report
+    from gearsvg.parts.involute_accuracy import accuracy_report
 
     d_off = kerf_mm / 2.0
     rep = library(lambda: accuracy_report(spec, d_off, fmt_opt, decimals))
@@ -249,8 +249,8 @@ def accuracy_plot(spec: GearSpec, offset_mm: float, tolerance_mm: float | None) 
     are at their default 1 µm; the band is then ±1 µm.
     """
 
-    from gearsvg.parts.accuracy import deviation_profile, drawn_flank
-    from gearsvg.profiles.tooth import CURVE_TOLERANCE_MM
+    from gearsvg.parts.involute_accuracy import deviation_profile, drawn_flank
+    from gearsvg.profiles.involute_tooth import CURVE_TOLERANCE_MM
     from gearsvg.writers.plot import Series, to_plot_svg
 
     series = []

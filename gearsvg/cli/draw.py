@@ -38,7 +38,7 @@ from gearsvg.cli.profile import build_spec
 from gearsvg.numfmt import fmt_mm
 
 if TYPE_CHECKING:
-    from gearsvg.assembly.mesh import MeshReport, PairSpec
+    from gearsvg.assembly.meshing import MeshReport, PairSpec
     from gearsvg.geometry import Part
     from gearsvg.profiles.system import ToothSystem
 
@@ -98,7 +98,7 @@ def gear(kerf_mm: float, marks: bool, mate: int | None, plates: str, **kw: Any) 
 def build_pair(kw: dict[str, Any]) -> PairSpec:
     """A PairSpec from the pair options (popped from ``kw``): gearsvg.assembly.pair.build_pair.
 
-    With --center-distance, the shifts are solved for (gearsvg.assembly.mesh.shifts_for_distance).
+    With --center-distance, the shifts are solved for (gearsvg.assembly.involute_mesh.shifts_for_distance).
     """
     from gearsvg.assembly.pair import build_pair as pair_of
 

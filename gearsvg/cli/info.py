@@ -15,7 +15,7 @@ from gearsvg.cli.profile import build_spec
 from gearsvg.numfmt import fmt, quantize
 
 if TYPE_CHECKING:
-    from gearsvg.assembly.mesh import MeshReport, PairSpec
+    from gearsvg.assembly.meshing import MeshReport, PairSpec
     from gearsvg.parts.spec import GearSpec
 
 
@@ -127,7 +127,7 @@ def info(as_json: bool, mate: int | None, backlash_by: str, units: str, **kw: An
             _print_rows(rows, max(len(label) for label, _, _ in rows))
             warn(warnings)
         return
-    from gearsvg.assembly.mesh import mesh_report
+    from gearsvg.assembly.involute_mesh import mesh_report
     from gearsvg.cli.profile import mate_systems, the_involute
 
     if not the_involute(system):

@@ -21,9 +21,9 @@ import math
 from gearsvg.numfmt import fmt_mm
 from gearsvg.parts.spec import GearSpec
 from gearsvg.profiles.involute_spec import is_involute
+from gearsvg.profiles.involute_tooth import root_form, tip_land_mm, tooth_period
 from gearsvg.profiles.rackcut import least_undercut_free_shift
 from gearsvg.profiles.registry import warnings_of
-from gearsvg.profiles.tooth import root_form, tip_land_mm, tooth_period
 
 __all__ = [
     "MIN_WEB_PER_MODULE",

@@ -51,8 +51,8 @@ from gearsvg.profiles.epicycloid import (
     pointed_parameter,
     radius_parameter,
 )
+from gearsvg.profiles.involute_tooth import CURVE_TOLERANCE_MM
 from gearsvg.profiles.period import CurvePiece, Diameters, Period
-from gearsvg.profiles.tooth import CURVE_TOLERANCE_MM
 
 __all__ = [
     "ADDENDUM_FORMS",
@@ -107,7 +107,8 @@ BS978_LEAVES = (6, 16)
 BS978_RATIOS = (3.0, 12.0)
 
 #: Default largest deviation of a fitted cubic flank from the exact curve: 0.05 µm per mm of
-#: module (gearsvg's own choice).  Arcs and lines default to gearsvg.profiles.tooth.CURVE_TOLERANCE_MM.
+#: module (gearsvg's own choice).  Arcs and lines default to
+#: gearsvg.profiles.involute_tooth.CURVE_TOLERANCE_MM.
 # --------------------------------------------------------------------------- the spec
 
 

@@ -26,7 +26,7 @@ __all__ = [
 
 TOLERANCE_PER_MODULE = 5e-5
 
-#: Segments shorter than this fraction of the module are left out (as gearsvg.profiles.tooth).
+#: Segments shorter than this fraction of the module are left out (as gearsvg.profiles.involute_tooth).
 DEGENERATE_FRACTION = 1e-9
 
 #: The foot point's Newton iteration stops after a step under this fraction of (1 + |t|):

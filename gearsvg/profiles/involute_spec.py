@@ -62,13 +62,13 @@ class InvoluteSpec(Diameters):
     #: moves its teeth outwards (its spaces, shaped like external teeth, get x).
     shift: float = 0.0
     #: Root form: "arc" (the article's tangent arc), "generated" (cut by the ISO 53 basic rack:
-    #: trochoidal fillet, undercut included) or "auto" (see gearsvg.profiles.tooth.choose_root).
+    #: trochoidal fillet, undercut included) or "auto" (see gearsvg.profiles.involute_tooth.choose_root).
     root: str = "auto"
     #: Tip radius of the cutting rack, × m; None: ISO 53's 0.38, or the largest that fits the
     #: rack's tip (at 25°, 0.318).
     rack_tip_coef: float | None = None
     #: Largest deviation (mm) of each drawn flank and generated root from the exact curve; None:
-    #: two cubics per flank, or 1 µm for arcs and lines (gearsvg.profiles.tooth.CURVE_TOLERANCE_MM).
+    #: two cubics per flank, or 1 µm for arcs and lines (gearsvg.profiles.involute_tooth.CURVE_TOLERANCE_MM).
     tolerance_mm: float | None = None
     #: How flanks and generated roots are drawn: "cubic", "arc" or "line" (profiles.curves.CURVE_FORMS).
     curves: str = "cubic"

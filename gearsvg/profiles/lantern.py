@@ -37,8 +37,8 @@ from gearsvg.profiles.epicycloid import (
     pointed_parameter,
     radius_parameter,
 )
+from gearsvg.profiles.involute_tooth import CURVE_TOLERANCE_MM
 from gearsvg.profiles.period import CurvePiece, Diameters, Period
-from gearsvg.profiles.tooth import CURVE_TOLERANCE_MM
 
 __all__ = [
     "DEFAULT_BACKLASH",

@@ -42,9 +42,9 @@ ENTRY_POINT_GROUP = "gearsvg.tooth_systems"
 #: The built-in tooth systems, by name, and the module holding each one's ``SYSTEM``; the
 #: first is the default.
 BUILT_IN: dict[str, str] = {
-    "involute": "gearsvg.profiles.sys_involute",
-    "cycloidal": "gearsvg.profiles.sys_cycloidal",
-    "lantern": "gearsvg.profiles.sys_lantern",
+    "involute": "gearsvg.profiles.involute_system",
+    "cycloidal": "gearsvg.profiles.cycloidal_system",
+    "lantern": "gearsvg.profiles.lantern_system",
 }
 
 #: The built-in tooth systems' names (``--profile``'s own choices), the default first.

@@ -159,7 +159,7 @@ class ToothSystem(Protocol):
     shared: frozenset[str]
     #: True: a gear is designed for its mate's teeth (``--mate`` is needed to draw one), and
     #: its pairs are made by :meth:`pair` and checked by rotation.  False: a gear stands alone
-    #: (the involute) and its pairs are the involute's (gearsvg.assembly.mesh).
+    #: (the involute) and its pairs are the involute's (gearsvg.assembly.involute_mesh).
     needs_mate: bool
 
     def spec(
@@ -204,7 +204,7 @@ class ToothSystem(Protocol):
 
     def accuracy(self, spec: Any, offset_mm: float = 0.0) -> tuple[CurvePiece, ...] | None:
         """The exact curves of one period with the segments drawn for them; None: the system
-        has no accuracy measure of this kind (the involute's is gearsvg.parts.accuracy)."""
+        has no accuracy measure of this kind (the involute's is gearsvg.parts.involute_accuracy)."""
         ...
 
     def curve_tolerance_mm(self, spec: Any) -> float:

@@ -8,7 +8,7 @@ from dataclasses import replace
 
 import pytest
 
-from gearsvg.assembly.mesh import make_pair, mesh_report, overlap_depth, shifts_for_distance
+from gearsvg.assembly.involute_mesh import make_pair, mesh_report, overlap_depth, shifts_for_distance
 from gearsvg.assembly.pair import pair_placement
 from gearsvg.assembly.planetary import make_planetary, planetary_placement
 from gearsvg.parts.spec import GearSpec, GeometryError
@@ -320,7 +320,8 @@ def test_skipping_points_by_their_depth_bound_changes_nothing(
     """mesh_report's sweep skips a point whose radius alone shows it cannot be deeper than the
     worst found so far (OutlineIndex.depth_bound); looking every point up gives the same report,
     to the bit."""
-    from gearsvg.assembly.mesh import OutlineIndex, make_pair, mesh_report
+    from gearsvg.assembly.involute_mesh import make_pair, mesh_report
+    from gearsvg.assembly.meshing import OutlineIndex
     from gearsvg.parts.spec import GearSpec
 
     pair = make_pair(GearSpec(module_mm=2, teeth=teeth), mate, 0.08, "center", {"internal": internal})

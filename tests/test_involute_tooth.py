@@ -13,7 +13,7 @@ import pytest
 
 from gearsvg.parts.gear import toothed_contour
 from gearsvg.parts.spec import GearSpec
-from gearsvg.profiles.tooth import tooth_period
+from gearsvg.profiles.involute_tooth import tooth_period
 from tests.oracle import ExactGear, Piece, angle_between_deg, joints, pieces_of, radius_crossing
 
 #: Required accuracy (issue 2), per mm of module, over the grid.
@@ -201,14 +201,14 @@ def test_tooth_count(z: int, internal: bool) -> None:
 def test_auto_root_refuses_where_the_rack_leaves_no_involute(angle: float) -> None:
     """Issue 14.4: where the rack cuts away the whole involute, auto must not hand back the
     arc root, which keeps material the rack removes; it refuses and says why."""
-    from gearsvg.profiles.tooth import NoInvoluteLeft, root_form
+    from gearsvg.profiles.involute_tooth import NoInvoluteLeft, root_form
 
     with pytest.raises(NoInvoluteLeft, match=r"root auto: .*no involute left.*root arc draws it anyway"):
         root_form(GearSpec(module_mm=1, teeth=3, pressure_angle_deg=angle).tooth)
 
 
 def test_auto_root_keeps_the_generated_root_where_it_exists() -> None:
-    from gearsvg.profiles.tooth import root_form
+    from gearsvg.profiles.involute_tooth import root_form
 
     assert root_form(GearSpec(module_mm=1, teeth=3, pressure_angle_deg=14.5).tooth) == "generated"
 

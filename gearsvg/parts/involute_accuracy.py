@@ -24,7 +24,7 @@ from gearsvg.numfmt import BULGE_DECIMALS, quantize
 from gearsvg.parts.gear import toothed_contour
 from gearsvg.parts.spec import GearSpec
 from gearsvg.profiles.involute import deviation, published_cubic, roll_angle
-from gearsvg.profiles.tooth import Flank, curve_tolerance_mm, tooth_period
+from gearsvg.profiles.involute_tooth import Flank, curve_tolerance_mm, tooth_period
 
 __all__ = [
     "ARTICLE_FRACTIONS",

@@ -6,7 +6,7 @@ from __future__ import annotations
 
 from typing import TYPE_CHECKING, Any
 
-from gearsvg.profiles.sys_cycloidal import ROLE, choose_role
+from gearsvg.profiles.cycloidal_system import ROLE, choose_role
 from gearsvg.profiles.system import COMMON_LABELS, Mesh, OptionDecl, Value
 
 if TYPE_CHECKING:

@@ -1,9 +1,9 @@
 """The involute tooth system as the registry holds it: its name, options and contract
-(gearsvg.profiles.system); the geometry is gearsvg.profiles.tooth's, imported when first used.
+(gearsvg.profiles.system); the geometry is gearsvg.profiles.involute_tooth's, imported when first used.
 
 The involute is the one system whose gears stand alone: its pairs, racks and planetary sets
-(shifts, working pressure angle, line of action) are gearsvg.assembly.mesh's, its accuracy
-report gearsvg.parts.accuracy's and its warnings gearsvg.parts.checks'.
+(shifts, working pressure angle, line of action) are gearsvg.assembly.involute_mesh's, its accuracy
+report gearsvg.parts.involute_accuracy's and its warnings gearsvg.parts.checks'.
 """
 
 from __future__ import annotations
@@ -17,8 +17,8 @@ from gearsvg.profiles.system import COMMON_LABELS, TOOTH_OPTIONS, Mesh, OptionDe
 if TYPE_CHECKING:
     from gearsvg.geometry import Contour
     from gearsvg.profiles.involute_spec import InvoluteSpec
+    from gearsvg.profiles.involute_tooth import ToothPeriod
     from gearsvg.profiles.period import CurvePiece
-    from gearsvg.profiles.tooth import ToothPeriod
 
 __all__ = ["SYSTEM", "InvoluteSystem"]
 
@@ -75,7 +75,7 @@ class InvoluteSystem:
         )
 
     def period(self, spec: InvoluteSpec, offset_mm: float = 0.0) -> ToothPeriod:
-        from gearsvg.profiles.tooth import tooth_period
+        from gearsvg.profiles.involute_tooth import tooth_period
 
         return tooth_period(spec, offset_mm)
 
@@ -87,7 +87,7 @@ class InvoluteSystem:
         return ()
 
     def dimensions(self, spec: InvoluteSpec) -> dict[str, Value]:
-        from gearsvg.profiles.tooth import form_diameter_mm, root_form, tip_land_mm
+        from gearsvg.profiles.involute_tooth import form_diameter_mm, root_form, tip_land_mm
 
         dims: dict[str, Value] = {
             "kind": "internal (ring)" if spec.internal else "external",
@@ -122,11 +122,11 @@ class InvoluteSystem:
         return f"{fmt(spec.pressure_angle_deg, 2)}deg"
 
     def accuracy(self, spec: InvoluteSpec, offset_mm: float = 0.0) -> tuple[CurvePiece, ...] | None:
-        """None: the involute's flanks are measured by gearsvg.parts.accuracy."""
+        """None: the involute's flanks are measured by gearsvg.parts.involute_accuracy."""
         return None
 
     def curve_tolerance_mm(self, spec: InvoluteSpec) -> float:
-        from gearsvg.profiles.tooth import CURVE_TOLERANCE_MM, curve_tolerance_mm
+        from gearsvg.profiles.involute_tooth import CURVE_TOLERANCE_MM, curve_tolerance_mm
 
         t = curve_tolerance_mm(spec)
         return CURVE_TOLERANCE_MM if t is None else t
@@ -145,7 +145,7 @@ class InvoluteSystem:
         raise ValueError("an involute pair is gearsvg.assembly.pair.build_pair's (shifts, centre distance)")
 
     def contact_ratio(self, driver: InvoluteSpec, driven: InvoluteSpec) -> float:
-        raise ValueError("an involute pair's contact ratio is gearsvg.assembly.mesh.mesh_report's")
+        raise ValueError("an involute pair's contact ratio is gearsvg.assembly.involute_mesh.mesh_report's")
 
 
 #: The involute tooth system.

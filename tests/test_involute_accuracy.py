@@ -6,8 +6,8 @@ import math
 
 import pytest
 
-from gearsvg.parts.accuracy import ARTICLE_FRACTIONS, accuracy_report
 from gearsvg.parts.gear import toothed_contour
+from gearsvg.parts.involute_accuracy import ARTICLE_FRACTIONS, accuracy_report
 from gearsvg.parts.spec import GearSpec
 from tests.oracle import ExactGear, pieces_of
 from tests.test_involute import ARTICLE_TABLE_2
@@ -85,7 +85,7 @@ def test_report_agrees_with_the_oracle(curves: str, kind: str) -> None:
 
 
 def test_bulge_decimals_match_the_writer() -> None:
-    from gearsvg.parts import accuracy
+    from gearsvg.parts import involute_accuracy as accuracy
     from gearsvg.writers import dxf
 
     assert accuracy.BULGE_DECIMALS == dxf.BULGE_DECIMALS
@@ -96,7 +96,7 @@ def test_written_segment_rounds_as_the_dxf_writer() -> None:
     from ezdxf.math import bulge_to_arc
 
     from gearsvg.geometry import Arc, Vec
-    from gearsvg.parts.accuracy import written_segment
+    from gearsvg.parts.involute_accuracy import written_segment
 
     arc = Arc.between(
         Vec(1.23456789, 0.1), Vec(0.1, 1.23456789), Vec(0.0, 0.0), math.hypot(1.23456789, 0.1), True
@@ -125,7 +125,7 @@ def test_written_segment_solves_an_svg_arc_as_svgelements_does(sweep_deg: float,
 
     from gearsvg.geometry import Arc, Vec
     from gearsvg.numfmt import fmt
-    from gearsvg.parts.accuracy import written_segment
+    from gearsvg.parts.involute_accuracy import written_segment
 
     c = Vec(0.3, -1.7)
     a0 = math.radians(12.345)
