@@ -11,12 +11,12 @@ import math
 from dataclasses import dataclass
 from typing import NamedTuple
 
-from gearsvg.assembly.mesh import (
+from gearsvg.assembly.involute_mesh import (
     BACKLASH_METHODS,
     DEFAULT_BACKLASH_PER_MODULE,
     MIN_CONTACT_RATIO,
-    OVERLAP_TOLERANCE_PER_MODULE,
 )
+from gearsvg.assembly.meshing import OVERLAP_TOLERANCE_PER_MODULE
 from gearsvg.assembly.placed import Placed, placed_part
 from gearsvg.errors import GeometryError, Notice, Opt
 from gearsvg.geometry import ORIGIN, Part
@@ -25,7 +25,7 @@ from gearsvg.parts.checks import gear_warnings
 from gearsvg.parts.gear import judged_as_drawn_by_default, toothed_contour
 from gearsvg.parts.rack import ISO53, RackSpec, rack_part, rack_profile
 from gearsvg.parts.spec import GearSpec
-from gearsvg.profiles.tooth import root_form, tooth_period
+from gearsvg.profiles.involute_tooth import root_form, tooth_period
 
 
 @dataclass(frozen=True)
@@ -109,7 +109,7 @@ class RackReport(NamedTuple):
     warnings: tuple[Notice, ...]
     #: The deepest overlap of the pinion's drawn outline into the rack over a pitch (0: none).
     collision_mm: float = 0.0
-    #: What makes them collide, where a warning says it (as in gearsvg.assembly.mesh.MeshReport).
+    #: What makes them collide, where a warning says it (as in gearsvg.assembly.meshing.MeshReport).
     collision_cause: Notice | None = None
     #: The least clearance of the drawn pinion and rack through a pitch (0 or less: they touch).
     least_gap_mm: float = math.inf
