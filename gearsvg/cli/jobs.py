@@ -108,6 +108,9 @@ class Output:
         from gearsvg.geometry import Drawing
         from gearsvg.writers.encode import encode
 
+        if self.kind == "dxf":
+            # The writer's library (ezdxf, and numpy with it), loaded the way that costs least.
+            import_on_a_fresh_stack("ezdxf")
         page = None
         if self.sheet is not None or (apart and len(parts) > 1):
             from gearsvg.assembly.sheet import fitted_sheet, pack
@@ -133,6 +136,11 @@ def import_on_a_fresh_stack(module: str) -> None:
     back and forth thousands of times: an mmap and an munmap each, 40 ms of an SVG run.  Begun
     at the bottom of a stack, as ``import svgwrite`` at a script's top level is, it fits in one.
     (A failed import is left to the writer, which raises it where it is used.)
+
+    The import runs with the garbage collector paused, and what it made is then frozen
+    (``gc.freeze``): a library's modules, classes and tables live as long as the process, and
+    each collection on the way, or after it, would walk them all again only to keep them
+    (importing ezdxf makes some 100 000 that it tracks).
     """
     if module in sys.modules:
         return
@@ -141,9 +149,16 @@ def import_on_a_fresh_stack(module: str) -> None:
         with contextlib.suppress(Exception):
             importlib.import_module(module)
 
-    loader = threading.Thread(target=load, name=f"import {module}", daemon=True)
-    loader.start()
-    loader.join()
+    collecting = gc.isenabled()
+    gc.disable()
+    try:
+        loader = threading.Thread(target=load, name=f"import {module}", daemon=True)
+        loader.start()
+        loader.join()
+    finally:
+        gc.freeze()
+        if collecting:
+            gc.enable()
 
 
 @contextlib.contextmanager
