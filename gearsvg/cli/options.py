@@ -13,7 +13,6 @@ from __future__ import annotations
 
 import functools
 from collections.abc import Callable
-from dataclasses import replace
 from typing import Any, TypeVar, cast
 
 from gearsvg.cli.types import Opt, resolve_module
@@ -451,7 +450,8 @@ OPTIONS: dict[str, Opt] = {
 def option(name: str, **changes: Any) -> Callable[[F], F]:
     """The click option ``--name`` as :data:`OPTIONS` declares it, with this command's
     ``changes`` (any field of :class:`Opt`: ``help``, ``default``, ``required``...)."""
-    return replace(OPTIONS[name], **changes).decorator()
+    declared = OPTIONS[name]
+    return (declared._replace(**changes) if changes else declared).decorator()
 
 
 def options(*names: str) -> Callable[[F], F]:

@@ -6,16 +6,24 @@ help that ends in its default and its allowed range.  Imports only click and the
 from __future__ import annotations
 
 import math
-from collections.abc import Callable
-from dataclasses import dataclass
-from typing import Any, TypeVar
+from collections.abc import Callable, Sequence
+from typing import Any, NamedTuple, TypeVar
 
 import click
 
 from gearsvg.limits import LIMITS, MM_PER_INCH
 from gearsvg.numfmt import fmt_mm
 
-__all__ = ["Bounded", "GearsvgOption", "Pair2", "Shift", "SystemName", "resolve_module"]
+__all__ = [
+    "Bounded",
+    "DeclaredOption",
+    "GearsvgOption",
+    "Opt",
+    "Pair2",
+    "Shift",
+    "SystemName",
+    "resolve_module",
+]
 
 
 class Bounded(click.ParamType):  # type: ignore[type-arg]
@@ -172,10 +180,13 @@ class GearsvgOption(click.Option):
 F = TypeVar("F", bound=Callable[..., Any])
 
 
-@dataclass(frozen=True)
-class Opt:
+class Opt(NamedTuple):
     """The one declaration of an option.  A command that needs it differently (another help
-    text, default or destination) passes the difference to :func:`option`."""
+    text, default or destination) passes the difference to :func:`option`.
+
+    (A NamedTuple, immutable like a frozen dataclass: each module of commands makes a hundred
+    of these at import, and a NamedTuple class costs a fifth of a dataclass to create.)
+    """
 
     #: The long name without its dashes: also the key of a batch entry.
     name: str
@@ -226,8 +237,13 @@ class Opt:
         return None
 
     def decorator(self) -> Callable[[F], F]:
+        """The click decorator: the command gets a :class:`DeclaredOption`, built when read."""
+        return click.option(cls=DeclaredOption, declared=self)
+
+    def _click_options(self) -> tuple[list[str], dict[str, Any]]:
+        """The declarations and keywords of its click option (a :class:`GearsvgOption`)."""
         decls = [d for d in (self.short, f"--{self.name}", self.dest) if d is not None]
-        kw: dict[str, Any] = {"help": self.help, "cls": GearsvgOption}
+        kw: dict[str, Any] = {"help": self.help}
         if self.flag:
             kw["is_flag"] = True
         else:
@@ -242,4 +258,27 @@ class Opt:
             if self.metavar is not None:
                 kw["metavar"] = self.metavar
             kw.update(allowed=self.allowed(), default_text=self.default_text)
-        return click.option(*decls, **kw)
+        return decls, kw
+
+
+class DeclaredOption(GearsvgOption):
+    """A :class:`GearsvgOption` that is built from its :class:`Opt` when it is first read.
+
+    A module of commands declares every option of each of its commands when it is imported,
+    but a run parses one command: the others' options (a hundred in gearsvg.cli.draw, some
+    25 µs of click's each) are never built.  Parsing, ``--help`` or ``batch`` reading any
+    attribute builds the whole option, and from then on it is a plain GearsvgOption.
+    """
+
+    def __init__(self, param_decls: Sequence[str] | None = None, *, declared: Opt) -> None:
+        # click.option passes its declarations, none: they are the Opt's.
+        self._declared = declared
+
+    def __getattr__(self, name: str) -> Any:
+        # Reached only for an attribute not set yet: before the build, any of click's.
+        declared = self.__dict__.pop("_declared", None)
+        if declared is None:
+            raise AttributeError(f"{type(self).__name__!r} object has no attribute {name!r}")
+        decls, kw = declared._click_options()
+        GearsvgOption.__init__(self, decls, **kw)
+        return getattr(self, name)
