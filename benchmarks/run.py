@@ -3,6 +3,8 @@
     python3 benchmarks/run.py            # 15 runs of each start-up measurement
     python3 benchmarks/run.py --runs 31  # more runs, steadier medians
     python3 benchmarks/run.py --quick    # a smoke test: 1 run, small sizes
+    python3 benchmarks/run.py --startup  # only the start-up measurements
+    python3 benchmarks/run.py --startup --baseline ../old  # and another checkout's, beside them
 
 Every measurement is the wall time of a fresh ``python -m gearsvg ...`` process (this
 checkout's gearsvg, first on PYTHONPATH), the median of several runs.  Each start-up time
@@ -16,7 +18,11 @@ bytecode caches, as installing the package does.
 It prints a Markdown table, with PASS or MISS against each target, and the machine:
 
 * the SVG and the DXF of a 17-tooth gear, against their floors (targets: the SVG at most 1.1 ×
-  its floor, the DXF at most 0.8 × its floor);
+  its floor, the DXF at most 0.8 × its floor), and the same ratios in CPU time, which a busy
+  machine disturbs less;
+* the least that a run importing the same libraries can take: each floor again with the
+  collector paused and frozen, as gearsvg runs (for a DXF run ezdxf alone sets it, near 0.8 ×
+  its floor: importing any part of ezdxf runs its ``__init__``, which loads all of it and numpy);
 * gearsvg's own import time in those two runs: the self times that ``python -X importtime``
   reports for the ``gearsvg`` modules, summed (median of interleaved runs), and their count;
 * the marginal time of one more 17-tooth gear, written as SVG and as DXF, in a ``batch`` of
@@ -58,9 +64,9 @@ BIG_SECONDS = 1.0
 LINEAR_SLACK = 1.5
 
 
-def child_env() -> dict[str, str]:
+def child_env(root: Path = ROOT) -> dict[str, str]:
     env = dict(os.environ)
-    env["PYTHONPATH"] = os.pathsep.join([str(ROOT), *filter(None, [env.get("PYTHONPATH")])])
+    env["PYTHONPATH"] = os.pathsep.join([str(root), *filter(None, [env.get("PYTHONPATH")])])
     env.pop("PYTHONDONTWRITEBYTECODE", None)  # as installed: compiled once, then cached
     return env
 
@@ -72,10 +78,10 @@ def gearsvg(*args: str) -> list[str]:
     return [sys.executable, "-m", "gearsvg", *args]
 
 
-def run_once(cmd: Sequence[str], cwd: Path) -> tuple[float, int]:
-    """(wall seconds, peak resident set in KiB) of one process, which must succeed."""
+def run_once(cmd: Sequence[str], cwd: Path, env: dict[str, str] = ENV) -> tuple[float, int, float]:
+    """(wall seconds, peak resident set in KiB, CPU seconds) of one process, which must succeed."""
     start = time.perf_counter()
-    proc = subprocess.Popen(cmd, cwd=cwd, env=ENV, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+    proc = subprocess.Popen(cmd, cwd=cwd, env=env, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
     assert proc.stderr is not None
     err = proc.stderr.read()
     _, status, usage = os.wait4(proc.pid, 0)
@@ -85,15 +91,17 @@ def run_once(cmd: Sequence[str], cwd: Path) -> tuple[float, int]:
         raise SystemExit(f"benchmark command failed ({proc.returncode}): {' '.join(cmd)}\n{err.decode()}")
     # ru_maxrss is in KiB on Linux, in bytes on macOS.
     rss = usage.ru_maxrss // 1024 if sys.platform == "darwin" else usage.ru_maxrss
-    return wall, rss
+    return wall, rss, usage.ru_utime + usage.ru_stime
 
 
-def import_time(cmd: Sequence[str], cwd: Path, package: str = "gearsvg") -> tuple[float, int]:
+def import_time(
+    cmd: Sequence[str], cwd: Path, package: str = "gearsvg", env: dict[str, str] = ENV
+) -> tuple[float, int]:
     """(seconds, modules) that ``package``'s own modules took to import in one run of ``cmd``
     under ``python -X importtime``: the sum of their self times (imports inside functions
     included, since each is reported when it happens)."""
     proc = subprocess.run(
-        [cmd[0], "-X", "importtime", *cmd[1:]], cwd=cwd, env=ENV, capture_output=True, text=True
+        [cmd[0], "-X", "importtime", *cmd[1:]], cwd=cwd, env=env, capture_output=True, text=True
     )
     if proc.returncode != 0:
         raise SystemExit(f"benchmark command failed ({proc.returncode}): {' '.join(cmd)}\n{proc.stderr}")
@@ -111,13 +119,38 @@ def import_time(cmd: Sequence[str], cwd: Path, package: str = "gearsvg") -> tupl
 
 def medians(cmds: dict[str, Sequence[str]], runs: int, cwd: Path, warm: bool = True) -> dict[str, float]:
     """Median wall time of each command, the runs of all commands interleaved."""
-    times: dict[str, list[float]] = {k: [] for k in cmds}
-    for c in cmds.values() if warm else ():  # warm-up: bytecode caches, file system caches
-        run_once(c, cwd)
+    return timed(cmds, runs, cwd, warm)[0]
+
+
+def timed(
+    cmds: dict[str, Sequence[str]],
+    runs: int,
+    cwd: Path,
+    warm: bool = True,
+    envs: dict[str, dict[str, str]] | None = None,
+) -> tuple[dict[str, float], dict[str, float]]:
+    """Median wall and CPU times of each command, the runs of all commands interleaved (each
+    command in the environment ``envs`` gives it, else this checkout's)."""
+    envs = envs or {}
+    wall: dict[str, list[float]] = {k: [] for k in cmds}
+    cpu: dict[str, list[float]] = {k: [] for k in cmds}
+    for k, c in cmds.items() if warm else ():  # warm-up: bytecode caches, file system caches
+        run_once(c, cwd, envs.get(k, ENV))
     for _ in range(runs):
         for k, c in cmds.items():
-            times[k].append(run_once(c, cwd)[0])
-    return {k: statistics.median(v) for k, v in times.items()}
+            w, _, u = run_once(c, cwd, envs.get(k, ENV))
+            wall[k].append(w)
+            cpu[k].append(u)
+    return (
+        {k: statistics.median(v) for k, v in wall.items()},
+        {k: statistics.median(v) for k, v in cpu.items()},
+    )
+
+
+#: What each floor imports, and the same imports as gearsvg makes them: with the collector
+#: paused, and what they made frozen, so that no collection walks it (gearsvg.__main__).
+FLOOR_LIBRARY = {"svg": "svgwrite", "dxf": "ezdxf"}
+PAUSED = "import gc; gc.disable(); import click, {}; gc.freeze()"
 
 
 def batch_file(path: Path, gears: int, formats: Sequence[str]) -> Path:
@@ -193,6 +226,15 @@ def main(argv: Sequence[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--runs", type=int, default=15, help="runs of each start-up measurement (default 15)")
     parser.add_argument("--quick", action="store_true", help="a smoke test: 1 run and small sizes")
+    parser.add_argument(
+        "--startup", action="store_true", help="only the start-up measurements and gearsvg's own imports"
+    )
+    parser.add_argument(
+        "--baseline",
+        type=Path,
+        metavar="CHECKOUT",
+        help="also time another checkout of gearsvg (before a change) in the same start-up rounds",
+    )
     args = parser.parse_args(argv)
     runs = 1 if args.quick else max(1, args.runs)
     heavy_runs = 1 if args.quick else max(3, runs // 3)
@@ -208,44 +250,69 @@ def main(argv: Sequence[str] | None = None) -> int:
         print(f"benchmarking {ROOT} ({runs} runs) ...", file=sys.stderr)
 
         # Start-up: the CLI beside its floor, interleaved.
-        t = medians(
-            {
-                "floor svg": [sys.executable, "-c", "import click, svgwrite"],
-                "svg": gearsvg("gear", "-m", "3", "-z", "17", "-o", "g.svg"),
-                "floor dxf": [sys.executable, "-c", "import click, ezdxf"],
-                "dxf": gearsvg("gear", "-m", "3", "-z", "17", "-o", "g.dxf"),
-                "version": gearsvg("--version"),
-            },
-            runs,
-            cwd,
-        )
-        for fmt in ("svg", "dxf"):
+        startup: dict[str, Sequence[str]] = {}
+        for fmt, lib in FLOOR_LIBRARY.items():
+            startup[f"floor {fmt}"] = [sys.executable, "-c", f"import click, {lib}"]
+            startup[fmt] = gearsvg("gear", "-m", "3", "-z", "17", "-o", f"g.{fmt}")
+            startup[f"least {fmt}"] = [sys.executable, "-c", PAUSED.format(lib)]
+        startup["version"] = gearsvg("--version")
+        envs: dict[str, dict[str, str]] = {}
+        if args.baseline is not None:
+            for fmt in FLOOR_LIBRARY:
+                startup[f"baseline {fmt}"] = startup[fmt]
+                envs[f"baseline {fmt}"] = child_env(args.baseline.resolve())
+        t, cpu = timed(startup, runs, cwd, envs=envs)
+        for fmt, lib in FLOOR_LIBRARY.items():
             ratio = t[fmt] / t[f"floor {fmt}"]
-            lib = "svgwrite" if fmt == "svg" else "ezdxf"
             row(
                 f"`gearsvg gear -m 3 -z 17 -o g.{fmt}`",
                 ms(t[fmt]),
-                f"{ms(t[f'floor {fmt}'])} (`import click, {lib}`): {ratio:.2f} ×",
+                f"{ms(t[f'floor {fmt}'])} (`import click, {lib}`): {ratio:.2f} × "
+                f"(CPU time: {cpu[fmt] / cpu[f'floor {fmt}']:.2f} ×)",
                 f"≤ {STARTUP_RATIO[fmt]} × floor",
                 verdict(ratio <= STARTUP_RATIO[fmt]),
+            )
+            if args.baseline is not None:
+                row(
+                    f"  the same at {args.baseline}",
+                    ms(t[f"baseline {fmt}"]),
+                    f"{t[f'baseline {fmt}'] / t[f'floor {fmt}']:.2f} × its floor "
+                    f"(CPU time: {cpu[f'baseline {fmt}'] / cpu[f'floor {fmt}']:.2f} ×)",
+                )
+            least = t[f"least {fmt}"] / t[f"floor {fmt}"]
+            row(
+                f"  the least a run importing {lib} takes: its floor with the collector paused and frozen",
+                ms(t[f"least {fmt}"]),
+                f"{least:.2f} × its floor (CPU time: {cpu[f'least {fmt}'] / cpu[f'floor {fmt}']:.2f} ×): "
+                f"{STARTUP_RATIO[fmt] - least:+.2f} × left for gearsvg within the target",
             )
         row("`gearsvg --version`", ms(t["version"]), f"{t['version'] / t['floor svg']:.2f} × the SVG floor")
 
         # gearsvg's own imports in those runs, interleaved.
         imports: dict[str, list[float]] = {"svg": [], "dxf": []}
+        if args.baseline is not None:
+            imports.update({"baseline svg": [], "baseline dxf": []})
         counts: dict[str, int] = {}
         for _ in range(runs):
-            for fmt in imports:
-                seconds, counts[fmt] = import_time(
-                    gearsvg("gear", "-m", "3", "-z", "17", "-o", f"g.{fmt}"), cwd
+            for key in imports:
+                fmt = key.split()[-1]
+                seconds, counts[key] = import_time(
+                    gearsvg("gear", "-m", "3", "-z", "17", "-o", f"g.{fmt}"), cwd, env=envs.get(key, ENV)
                 )
-                imports[fmt].append(seconds)
-        for fmt, times in imports.items():
+                imports[key].append(seconds)
+        for key, times in imports.items():
+            fmt = key.split()[-1]
             row(
-                f"gearsvg's own imports, `gear … -o g.{fmt}`",
+                f"gearsvg's own imports, `gear … -o g.{fmt}`"
+                + (f" at {args.baseline}" if key.startswith("baseline") else ""),
                 ms(statistics.median(times)),
-                f"{counts[fmt]} gearsvg modules (`-X importtime`, self times summed)",
+                f"{counts[key]} gearsvg modules (`-X importtime`, self times summed)",
             )
+
+        if args.startup:
+            print_table(rows)
+            print(f"\nMachine: {machine()}. Medians of {runs} runs.")
+            return 0
 
         # Batch: the marginal cost of one more gear.
         files = {
@@ -317,9 +384,9 @@ def main(argv: Sequence[str] | None = None) -> int:
 
         # Peak memory of the largest gear.
         z = teeth_counts[-1]
-        _, floor_rss = run_once([sys.executable, "-c", "import click, svgwrite"], cwd)
+        _, floor_rss, _ = run_once([sys.executable, "-c", "import click, svgwrite"], cwd)
         for fmt in ("svg", "dxf"):
-            _, rss = run_once(gearsvg("gear", "-m", "1", "-z", str(z), "-o", f"big.{fmt}"), cwd)
+            _, rss, _ = run_once(gearsvg("gear", "-m", "1", "-z", str(z), "-o", f"big.{fmt}"), cwd)
             row(
                 f"peak memory, {z} teeth, {fmt.upper()}",
                 f"{rss / 1024:.0f} MiB",

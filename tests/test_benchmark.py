@@ -31,3 +31,24 @@ def test_quick_benchmark_prints_its_table() -> None:
         assert len(own) == 1, fmt
         assert re.search(r"\| \d+\.\d ms \| \d+ gearsvg modules", own[0]), own[0]
     assert lines[-1].startswith("Machine: ")
+    # Beside each target, the least that a run importing its library can take.
+    for lib in ("svgwrite", "ezdxf"):
+        assert any(line.startswith(f"|   the least a run importing {lib} takes:") for line in lines), lib
+
+
+def test_startup_only_and_a_baseline_beside_it() -> None:
+    r = subprocess.run(
+        [sys.executable, str(ROOT / "benchmarks" / "run.py"), "--quick", "--startup", f"--baseline={ROOT}"],
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
+    assert r.returncode == 0, r.stderr
+    lines = r.stdout.splitlines()
+    assert not any("`batch`" in line or "peak memory" in line for line in lines)
+    for fmt in ("svg", "dxf"):
+        assert any(f"-o g.{fmt}` |" in line for line in lines), fmt
+        own = f"| gearsvg's own imports, `gear … -o g.{fmt}` at {ROOT} |"
+        assert any(line.startswith(own) for line in lines), fmt
+    assert sum(line.startswith(f"|   the same at {ROOT} |") for line in lines) == 2
+    assert lines[-1].startswith("Machine: ")
