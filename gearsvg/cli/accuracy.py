@@ -3,13 +3,15 @@
 from __future__ import annotations
 
 import functools
+from collections.abc import Mapping
 from typing import TYPE_CHECKING, Any
 
 import click
 
 from gearsvg.cli.jobs import library, output_precision, write_output
-from gearsvg.cli.options import gear_options, option
+from gearsvg.cli.options import ProfileCommand, gear_options, option
 from gearsvg.cli.profile import build_spec
+from gearsvg.cli.types import resolve_module
 from gearsvg.numfmt import DEFAULT_DECIMALS, fmt, fmt_mm, quantize
 
 if TYPE_CHECKING:
@@ -21,6 +23,7 @@ def _sci(x: float) -> str:
 
 
 @click.command(
+    cls=ProfileCommand,
     epilog="""\b
 Examples:
   gearsvg accuracy -m 3 -z 17 -a 25
@@ -28,7 +31,7 @@ Examples:
   gearsvg accuracy -m 3 -z 17 -a 25 --tolerance 1e-6
   gearsvg accuracy -m 3 -z 17 -a 25 --format dxf --dxf-curves lines --tolerance 0.0001
   gearsvg accuracy -m 3 -z 17 -a 25 --tolerance 0.001 --plot accuracy.svg
-"""
+""",
 )
 @gear_options
 @option("kerf", help="Measure the kerf-offset flank.")
@@ -50,8 +53,29 @@ Examples:
 @option("json")
 @option("mate", required=False, help="Cycloidal or lantern: teeth (or pins) of the mate it is designed for.")
 def accuracy(
-    as_json: bool,
+    *,
+    # The size, and the tooth system.
+    module_mm: float | None,
+    diametral_pitch: float | None,
+    circular_pitch: float | None,
     units: str,
+    teeth: int,
+    profile: str,
+    system_options: Mapping[str, Any],
+    mate: int | None,
+    # The involute's teeth.
+    pressure_angle_deg: float,
+    fit: str,
+    internal: bool,
+    bore_mm: float | None,
+    outer_diameter_mm: float | None,
+    addendum_coef: float | None,
+    dedendum_coef: float | None,
+    fillet_coef: float | None,
+    shift: float | str,
+    root: str,
+    rack_tip_coef: float | None,
+    # What is measured, and how it is reported.
     kerf_mm: float,
     tolerance_mm: float | None,
     fmt_opt: str,
@@ -59,8 +83,7 @@ def accuracy(
     dxf_version: str,
     precision: int | None,
     plot_path: str | None,
-    mate: int | None,
-    **gear_kw: Any,
+    as_json: bool,
 ) -> None:
     """Measure the drawn flank against the true involute (the article's Table 2).
 
@@ -73,22 +96,56 @@ def accuracy(
     """
     import json
 
+    module = resolve_module(
+        module_mm=module_mm, diametral_pitch=diametral_pitch, circular_pitch=circular_pitch, units=units
+    )
     if plot_path is not None and not plot_path.lower().endswith(".svg"):
         raise click.BadParameter(f"{plot_path!r} is not an .svg file", param_hint="'--plot'")
     curves = "cubic" if fmt_opt == "svg" or dxf_curves == "spline" else dxf_curves[:-1]
     decimals = output_precision(precision, tolerance_mm)
     from gearsvg.cli.profile import mate_systems, system_named, the_involute
 
-    if not the_involute(system_named(gear_kw.get("profile", "involute"))):
+    tooth = {
+        "pressure_angle_deg": pressure_angle_deg,
+        "fit": fit,
+        "internal": internal,
+        "outer_diameter_mm": outer_diameter_mm,
+        "addendum_coef": addendum_coef,
+        "dedendum_coef": dedendum_coef,
+        "fillet_coef": fillet_coef,
+        "shift": shift,
+        "root": root,
+        "rack_tip_coef": rack_tip_coef,
+    }
+    if not the_involute(system_named(profile)):
         if plot_path is not None:
             raise click.UsageError("--plot draws the involute's deviation; give --profile involute")
         _system_accuracy(
-            as_json, mate, kerf_mm / 2.0, dict(gear_kw, tolerance_mm=tolerance_mm, curves=curves)
+            profile=profile,
+            own=system_options,
+            tooth=tooth,
+            module_mm=module,
+            teeth=teeth,
+            mate=mate,
+            bore_mm=bore_mm,
+            tolerance_mm=tolerance_mm,
+            curves=curves,
+            offset_mm=kerf_mm / 2.0,
+            as_json=as_json,
         )
         return
     if mate is not None:
         raise click.UsageError(f"--mate applies to --profile {mate_systems()}")
-    spec = build_spec(**gear_kw, tolerance_mm=tolerance_mm, curves=curves)
+    spec = build_spec(
+        profile=profile,
+        own=system_options,
+        tooth=tooth,
+        module_mm=module,
+        teeth=teeth,
+        tolerance_mm=tolerance_mm,
+        curves=curves,
+        bore_mm=bore_mm,
+    )
     from gearsvg.parts.accuracy import accuracy_report
 
     d_off = kerf_mm / 2.0
@@ -169,22 +226,42 @@ def accuracy(
         )
 
 
-def _system_accuracy(as_json: bool, mate: int | None, offset_mm: float, kw: dict[str, Any]) -> None:
+def _system_accuracy(
+    *,
+    profile: str,
+    own: Mapping[str, Any],
+    tooth: Mapping[str, Any],
+    module_mm: float,
+    teeth: int,
+    mate: int | None,
+    bore_mm: float | None,
+    tolerance_mm: float | None,
+    curves: str,
+    offset_mm: float,
+    as_json: bool,
+) -> None:
     """``accuracy --profile cycloidal|lantern``: each exact curve of a tooth (the epicycloids,
     or the pin path's offsets) against its drawn segments (gearsvg.parts.profile_accuracy)."""
     import json
 
-    from gearsvg.cli.profile import build_gear, mate_systems, need_mate, standalone_gear, take_profile
+    from gearsvg.cli.profile import build_gear, mate_systems, need_mate, take_profile
     from gearsvg.parts.profile_accuracy import profile_deviation
 
-    system = take_profile(kw)
-    kw.setdefault("backlash_mm", None)
-    if system.needs_mate:
-        spec = build_gear(system, need_mate(system, mate), kw)
-    else:
-        if mate is not None:
-            raise click.UsageError(f"--mate applies to --profile {mate_systems()}")
-        spec = standalone_gear(system, kw)
+    system = take_profile(profile, own, tooth)
+    if not system.needs_mate and mate is not None:
+        raise click.UsageError(f"--mate applies to --profile {mate_systems()}")
+    spec = build_gear(
+        system,
+        need_mate(system, mate) if system.needs_mate else None,
+        module_mm=module_mm,
+        teeth=teeth,
+        backlash_mm=None,
+        tolerance_mm=tolerance_mm,
+        curves=curves,
+        own=own,
+        tooth=tooth,
+        bore_mm=bore_mm,
+    )
     rows = library(lambda: profile_deviation(spec, offset_mm))
     tol = system.curve_tolerance_mm(spec.tooth)
     if as_json:

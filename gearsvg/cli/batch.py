@@ -43,7 +43,7 @@ import click
 
 from gearsvg.cli.draw import COMMANDS
 from gearsvg.cli.jobs import WARNING_PREFIX, Job, write_output
-from gearsvg.cli.options import option
+from gearsvg.cli.options import ProfileCommand, option
 from gearsvg.numfmt import fmt_mm
 
 #: The commands whose drawings a batch may hold, in the order they are named in messages.
@@ -167,10 +167,11 @@ def _entries(doc: dict[str, Any]) -> tuple[list[Entry], list[str]]:
     return out, errors
 
 
-def option_keys(command: click.Command) -> dict[str, click.Parameter]:
-    """An entry's keys for ``command``: each option's long name without its dashes."""
+def option_keys(command: click.Command, ctx: click.Context | None = None) -> dict[str, click.Parameter]:
+    """An entry's keys for ``command``: each option's long name without its dashes (with
+    ``ctx``, its options for that entry: a registered tooth system's own too)."""
     keys: dict[str, click.Parameter] = {}
-    for param in command.params:
+    for param in command.params if ctx is None else command.get_params(ctx):
         if not isinstance(param, click.Option) or param.hidden:
             continue
         longs = [o for o in param.opts if o.startswith("--")]
@@ -282,8 +283,13 @@ def _prepare(
 ) -> tuple[list[str], Prepared | None]:
     """Check one entry, and make its job: (errors, prepared entry)."""
     errors: list[str] = []
-    keys = option_keys(command)
     ctx = command.make_context(entry.kind, [], resilient_parsing=True)
+    if isinstance(command, ProfileCommand):
+        # A registered tooth system's own options are the entry's keys when its profile names it.
+        command.add_system(ctx, entry.table.get("profile"))
+        for own in command.registered_params(ctx):
+            ctx.params[own.name or ""] = own.get_default(ctx)
+    keys = option_keys(command, ctx)
     params = dict(ctx.params)
     for key, value in entry.table.items():
         if key == NAME_KEY:
@@ -316,8 +322,9 @@ def _prepare(
     if errors:
         return errors, None
     assert command.callback is not None
+    given = command.callback_keywords(ctx, params) if isinstance(command, ProfileCommand) else params
     try:
-        job = ctx.invoke(command.callback, **params)
+        job = ctx.invoke(command.callback, **given)
     except click.UsageError as e:
         return [f"{entry.label}: {_message(e, keys)}"], None
     except click.ClickException as e:

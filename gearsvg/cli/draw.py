@@ -7,7 +7,7 @@ Each checks its options and returns a :class:`~gearsvg.cli.jobs.Job`, which the 
 from __future__ import annotations
 
 import math
-from collections.abc import Callable
+from collections.abc import Callable, Mapping
 from typing import TYPE_CHECKING, Any
 
 import click
@@ -15,16 +15,17 @@ import click
 from gearsvg.cli.jobs import (
     DrawingCommand,
     Job,
+    Output,
     check_animate,
+    hub_spec,
     library,
-    take_hub,
-    take_output,
     warn,
 )
 from gearsvg.cli.options import (
     BACKLASH_DEFAULT,
     BACKLASH_HELP,
     RING_RIM_HELP,
+    ProfileCommand,
     drawing_options,
     gear_options,
     hub_options,
@@ -35,7 +36,9 @@ from gearsvg.cli.options import (
     size_options,
 )
 from gearsvg.cli.profile import build_spec
+from gearsvg.cli.types import resolve_module
 from gearsvg.numfmt import fmt_mm
+from gearsvg.profiles.registry import PROFILES
 
 if TYPE_CHECKING:
     from gearsvg.assembly.mesh import MeshReport, PairSpec
@@ -46,8 +49,12 @@ if TYPE_CHECKING:
 # --------------------------------------------------------------------------- gear
 
 
+class ProfileDrawingCommand(DrawingCommand, ProfileCommand):
+    """A drawing command that takes --profile (gearsvg.cli.options.ProfileCommand)."""
+
+
 @click.command(
-    cls=DrawingCommand,
+    cls=ProfileDrawingCommand,
     epilog="""\b
 Examples:
   gearsvg gear -m 3 -z 17 -a 25 -o gear.svg
@@ -65,19 +72,128 @@ Examples:
 @output_options
 @option("mate", required=False, help="Cycloidal or lantern: teeth (or pins) of the mate it is designed for.")
 @option("plates")
-def gear(kerf_mm: float, marks: bool, mate: int | None, plates: str, **kw: Any) -> Job:
+def gear(
+    *,
+    # The size, and the tooth system.
+    module_mm: float | None,
+    diametral_pitch: float | None,
+    circular_pitch: float | None,
+    units: str,
+    teeth: int,
+    profile: str,
+    system_options: Mapping[str, Any],
+    mate: int | None,
+    # The involute's teeth.
+    pressure_angle_deg: float,
+    fit: str,
+    internal: bool,
+    outer_diameter_mm: float | None,
+    addendum_coef: float | None,
+    dedendum_coef: float | None,
+    fillet_coef: float | None,
+    shift: float | str,
+    root: str,
+    rack_tip_coef: float | None,
+    backlash_mm: float,
+    # The body.
+    bore_mm: float | None,
+    flat_mm: float | None,
+    double_flat_mm: float | None,
+    hex_mm: float | None,
+    keyway: tuple[float, float] | str | None,
+    holes: int,
+    hole_diameter_mm: float | None,
+    hole_circle_mm: float | None,
+    spokes: int,
+    hub_mm: float | None,
+    rim_mm: float | None,
+    spoke_width_mm: float | None,
+    corner_radius_mm: float | None,
+    # What is drawn.
+    kerf_mm: float,
+    marks: bool,
+    plates: str,
+    # Where and how it is written.
+    output: str | None,
+    fmt_opt: str | None,
+    tolerance_mm: float | None,
+    precision: int | None,
+    stroke: str,
+    stroke_width_mm: float,
+    mark_color: str,
+    chord_tolerance_mm: float | None,
+    dxf_version: str,
+    dxf_curves: str,
+    sheet: tuple[float, float] | None,
+    margin: float | None,
+) -> Job:
     """Draw one gear as SVG or DXF."""
-    from gearsvg.cli.profile import build_gear, mate_systems, need_mate, standalone_gear, take_profile
+    from gearsvg.cli.profile import build_gear, mate_systems, need_mate, take_profile
 
-    out = take_output(kw)
-    kw["plates"] = plates
-    system = take_profile(kw)
-    if system.needs_mate:
-        spec = build_gear(system, need_mate(system, mate), take_hub(kw))
-    else:
-        if mate is not None:
-            raise click.UsageError(f"--mate applies to --profile {mate_systems()}; draw a pair with `pair`")
-        spec = standalone_gear(system, take_hub(kw))
+    module = resolve_module(
+        module_mm=module_mm, diametral_pitch=diametral_pitch, circular_pitch=circular_pitch, units=units
+    )
+    out = Output(
+        output=output,
+        fmt_opt=fmt_opt,
+        tolerance_mm=tolerance_mm,
+        precision=precision,
+        stroke=stroke,
+        stroke_width_mm=stroke_width_mm,
+        mark_color=mark_color,
+        chord_tolerance_mm=chord_tolerance_mm,
+        dxf_version=dxf_version,
+        dxf_curves=dxf_curves,
+        units=units,
+        sheet=sheet,
+        margin=margin,
+    )
+    own = {**system_options, "plates": plates}
+    tooth = {
+        "pressure_angle_deg": pressure_angle_deg,
+        "fit": fit,
+        "internal": internal,
+        "outer_diameter_mm": outer_diameter_mm,
+        "addendum_coef": addendum_coef,
+        "dedendum_coef": dedendum_coef,
+        "fillet_coef": fillet_coef,
+        "shift": shift,
+        "root": root,
+        "rack_tip_coef": rack_tip_coef,
+    }
+    system = take_profile(profile, own, tooth)
+    if not system.needs_mate and mate is not None:
+        raise click.UsageError(f"--mate applies to --profile {mate_systems()}; draw a pair with `pair`")
+    designed_for = need_mate(system, mate) if system.needs_mate else None
+    hub = hub_spec(
+        bore_mm=bore_mm,
+        internal=internal,
+        flat_mm=flat_mm,
+        double_flat_mm=double_flat_mm,
+        hex_mm=hex_mm,
+        keyway=keyway,
+        holes=holes,
+        hole_diameter_mm=hole_diameter_mm,
+        hole_circle_mm=hole_circle_mm,
+        spokes=spokes,
+        hub_mm=hub_mm,
+        rim_mm=rim_mm,
+        spoke_width_mm=spoke_width_mm,
+        corner_radius_mm=corner_radius_mm,
+    )
+    spec = build_gear(
+        system,
+        designed_for,
+        module_mm=module,
+        teeth=teeth,
+        backlash_mm=backlash_mm,
+        tolerance_mm=out.tolerance_mm,
+        curves=out.curves,
+        own=own,
+        tooth=tooth,
+        bore_mm=bore_mm,
+        hub=hub,
+    )
     copies = int(plates)
 
     def make() -> bytes:
@@ -95,66 +211,99 @@ def gear(kerf_mm: float, marks: bool, mate: int | None, plates: str, **kw: Any) 
 # --------------------------------------------------------------------------- pair
 
 
-def build_pair(kw: dict[str, Any]) -> PairSpec:
-    """A PairSpec from the pair options (popped from ``kw``): gearsvg.assembly.pair.build_pair.
+def build_pair(
+    *,
+    profile: str,
+    own: Mapping[str, Any],
+    tooth: Mapping[str, Any],
+    module_mm: float,
+    teeth: int,
+    mate: int,
+    internal: bool,
+    mate_shift: float | str,
+    center_distance_mm: float | None,
+    backlash_mm: float | None,
+    backlash_by: str,
+    bore_mm: float | None,
+    mate_bore_mm: float | None,
+    outer_diameter_mm: float | None,
+    tolerance_mm: float | None = None,
+    curves: str = "cubic",
+) -> PairSpec:
+    """An involute pair (gearsvg.assembly.pair.build_pair): the pinion of ``teeth`` and its
+    ``tooth`` options, and its mate of ``mate`` teeth, a ring where ``internal``.
 
     With --center-distance, the shifts are solved for (gearsvg.assembly.mesh.shifts_for_distance).
     """
     from gearsvg.assembly.pair import build_pair as pair_of
 
-    internal = kw.pop("internal")
-    mate_bore = kw.pop("mate_bore_mm", None)
-    outer = kw.pop("outer_diameter_mm", None)
-    mate_shift = kw.pop("mate_shift", 0.0)
-    distance = kw.pop("center_distance_mm", None)
-    if internal and mate_bore is not None:
+    if internal and mate_bore_mm is not None:
         raise click.UsageError(
             "--mate-bore applies to an external mate; a ring's size is set by --outer-diameter"
         )
-    if not internal and outer is not None:
+    if not internal and outer_diameter_mm is not None:
         raise click.UsageError("--outer-diameter applies to a ring mate (--internal)")
-    mate_teeth = kw.pop("mate")
-    backlash, by = kw.pop("backlash_mm"), kw.pop("backlash_by")
-    if distance is not None and (kw.get("shift") != 0.0 or mate_shift != 0.0):
+    if center_distance_mm is not None and (tooth["shift"] != 0.0 or mate_shift != 0.0):
         raise click.UsageError("--center-distance chooses the shifts: give neither --shift nor --mate-shift")
-    pinion = build_spec(**kw)
+    pinion = build_spec(
+        profile=profile,
+        own=own,
+        tooth=tooth,
+        module_mm=module_mm,
+        teeth=teeth,
+        tolerance_mm=tolerance_mm,
+        curves=curves,
+        bore_mm=bore_mm,
+    )
     pair: PairSpec = library(
         lambda: pair_of(
             pinion,
-            mate_teeth,
+            mate,
             internal=internal,
-            backlash_mm=backlash,
-            backlash_by=by,
+            backlash_mm=backlash_mm,
+            backlash_by=backlash_by,
             mate_shift=mate_shift,
-            center_distance_mm=distance,
-            mate_bore_mm=mate_bore,
-            outer_diameter_mm=outer,
+            center_distance_mm=center_distance_mm,
+            mate_bore_mm=mate_bore_mm,
+            outer_diameter_mm=outer_diameter_mm,
         ),
         usage=True,
     )
     return pair
 
 
-def build_system_pair(system: ToothSystem, kw: dict[str, Any]) -> PairSpec:
+def build_system_pair(
+    system: ToothSystem,
+    *,
+    own: Mapping[str, Any],
+    tooth: Mapping[str, Any],
+    module_mm: float,
+    teeth: int,
+    mate: int,
+    backlash_mm: float | None,
+    tolerance_mm: float | None,
+    curves: str,
+    bore_mm: float | None,
+    mate_bore_mm: float | None,
+) -> PairSpec:
     """A pair of a system designed for its mate, from the pair options:
     gearsvg.assembly.pair.build_profile_pair."""
     from gearsvg.assembly.pair import build_profile_pair
     from gearsvg.cli.profile import own_options
 
-    kw.pop("backlash_by")
-    own = own_options(system, kw)
+    options = own_options(system, own, tooth)
     pair: PairSpec = library(
         lambda: build_profile_pair(
             system.name,
-            kw["module_mm"],
-            kw["teeth"],
-            kw["mate"],
-            backlash_mm=kw["backlash_mm"],
-            **own,
-            tolerance_mm=kw["tolerance_mm"],
-            curves=kw["curves"],
-            bore_mm=kw["bore_mm"],
-            mate_bore_mm=kw["mate_bore_mm"],
+            module_mm,
+            teeth,
+            mate,
+            backlash_mm=backlash_mm,
+            **options,
+            tolerance_mm=tolerance_mm,
+            curves=curves,
+            bore_mm=bore_mm,
+            mate_bore_mm=mate_bore_mm,
         ),
         usage=True,
     )
@@ -182,7 +331,21 @@ def report_mesh(
 
 
 def build_rack_pair(
-    kw: dict[str, Any],
+    *,
+    tooth: Mapping[str, Any],
+    module_mm: float,
+    teeth: int,
+    mate: int,
+    internal: bool,
+    mate_shift: float | str,
+    center_distance_mm: float | None,
+    backlash_mm: float | None,
+    backlash_by: str,
+    bore_mm: float | None,
+    mate_bore_mm: float | None,
+    outer_diameter_mm: float | None,
+    tolerance_mm: float | None,
+    curves: str,
     plate: bool,
     animate: bool,
     height: float | None,
@@ -191,23 +354,33 @@ def build_rack_pair(
     allow_collision: bool = False,
     in_mesh: bool = True,
 ) -> Callable[[], list[Part]]:
-    """``pair --rack``, checked: a function that makes its parts, warning like ``pair``."""
+    """``pair --rack``, checked: a function that makes its parts, warning like ``pair``.  The
+    pinion is an involute of ``tooth``; a rack of ``mate`` teeth is its mate."""
     from gearsvg.assembly.rack_pair import make_rack_pair, rack_pair_parts, rack_report
 
     for flag, given in (
-        ("--internal", kw.pop("internal")),
+        ("--internal", internal),
         ("--plate", plate),
         ("--animate", animate),
-        ("--center-distance", kw.pop("center_distance_mm") is not None),
-        ("--mate-bore", kw.pop("mate_bore_mm") is not None),
-        ("--outer-diameter", kw.pop("outer_diameter_mm") is not None),
-        ("--mate-shift", kw.pop("mate_shift") != 0.0),
+        ("--center-distance", center_distance_mm is not None),
+        ("--mate-bore", mate_bore_mm is not None),
+        ("--outer-diameter", outer_diameter_mm is not None),
+        ("--mate-shift", mate_shift != 0.0),
     ):
         if given:
             raise click.UsageError(f"{flag} does not apply to --rack")
-    teeth, backlash, by = kw.pop("mate"), kw.pop("backlash_mm"), kw.pop("backlash_by")
-    pinion = build_spec(**kw)
-    pr = library(lambda: make_rack_pair(pinion, teeth, backlash, by, height), usage=True)
+    pinion = build_spec(
+        profile=PROFILES[0],
+        own={},
+        tooth=tooth,
+        module_mm=module_mm,
+        teeth=teeth,
+        tolerance_mm=tolerance_mm,
+        curves=curves,
+        bore_mm=bore_mm,
+    )
+    backlash, by = backlash_mm, backlash_by
+    pr = library(lambda: make_rack_pair(pinion, mate, backlash, by, height), usage=True)
 
     def parts() -> list[Part]:
         from gearsvg.assembly.pair import touching_refusal
@@ -228,7 +401,7 @@ def build_rack_pair(
 
 
 @click.command(
-    cls=DrawingCommand,
+    cls=ProfileDrawingCommand,
     epilog="""\b
 Examples:
   gearsvg pair -m 5 -z 24 --mate 52 -o pair.svg
@@ -247,16 +420,55 @@ Examples:
 @drawing_options
 @output_options
 def pair(
+    *,
+    # The size, and the tooth system.
+    module_mm: float | None,
+    diametral_pitch: float | None,
+    circular_pitch: float | None,
+    units: str,
+    teeth: int,
+    mate: int,
+    profile: str,
+    system_options: Mapping[str, Any],
+    # The involute's teeth, and how the pair meshes.
+    pressure_angle_deg: float,
+    fit: str,
+    internal: bool,
+    rack: bool,
+    backlash_mm: float | None,
+    backlash_by: str,
+    shift: float | str,
+    mate_shift: float | str,
+    center_distance_mm: float | None,
+    root: str,
+    rack_tip_coef: float | None,
+    # The bodies.
+    bore_mm: float | None,
+    mate_bore_mm: float | None,
+    outer_diameter_mm: float | None,
+    rack_height_mm: float | None,
+    plates: str,
     plate: bool,
     axle_mm: float,
     allow_collision: bool,
+    # What is drawn.
     animate: bool,
     rpm: float,
     kerf_mm: float,
     marks: bool,
-    rack: bool,
-    rack_height_mm: float | None,
-    **kw: Any,
+    # Where and how it is written.
+    output: str | None,
+    fmt_opt: str | None,
+    tolerance_mm: float | None,
+    precision: int | None,
+    stroke: str,
+    stroke_width_mm: float,
+    mark_color: str,
+    chord_tolerance_mm: float | None,
+    dxf_version: str,
+    dxf_curves: str,
+    sheet: tuple[float, float] | None,
+    margin: float | None,
 ) -> Job:
     """Draw a pinion and its mate (a gear, a ring or a rack) in mesh, at the working centre distance.
 
@@ -265,19 +477,73 @@ def pair(
     undercut, pointed teeth, interference) go to standard error; gears whose drawn outlines
     collide as they turn are refused, unless --allow-collision.
     """
-    out = take_output(kw)
+    module = resolve_module(
+        module_mm=module_mm, diametral_pitch=diametral_pitch, circular_pitch=circular_pitch, units=units
+    )
+    out = Output(
+        output=output,
+        fmt_opt=fmt_opt,
+        tolerance_mm=tolerance_mm,
+        precision=precision,
+        stroke=stroke,
+        stroke_width_mm=stroke_width_mm,
+        mark_color=mark_color,
+        chord_tolerance_mm=chord_tolerance_mm,
+        dxf_version=dxf_version,
+        dxf_curves=dxf_curves,
+        units=units,
+        sheet=sheet,
+        margin=margin,
+    )
     check_animate(out, animate)
     from gearsvg.cli.profile import mate_systems, take_profile, the_involute
 
-    plates = int(kw["plates"])
-    system = take_profile(kw)
-    kw.pop("plates", None)
+    copies = int(plates)
+    own = {**system_options, "plates": plates}
+    # The pinion's teeth; the pair's options besides, which only the involute takes.
+    tooth = {
+        "pressure_angle_deg": pressure_angle_deg,
+        "fit": fit,
+        "shift": shift,
+        "root": root,
+        "rack_tip_coef": rack_tip_coef,
+    }
+    pair_tooth = {
+        **tooth,
+        "internal": internal,
+        "outer_diameter_mm": outer_diameter_mm,
+        "mate_shift": mate_shift,
+        "center_distance_mm": center_distance_mm,
+        "rack": rack,
+        "rack_height_mm": rack_height_mm,
+    }
+    system = take_profile(profile, own, pair_tooth)
     if rack and "rack" not in system.shared:
         raise click.UsageError(f"--rack applies to involute gears, not to --profile {system.name}")
     if rack:
         in_mesh = not (kerf_mm > 0.0 or out.sheet)
         rack_parts = build_rack_pair(
-            kw, plate, animate, rack_height_mm, kerf_mm, marks, allow_collision, in_mesh
+            tooth=tooth,
+            module_mm=module,
+            teeth=teeth,
+            mate=mate,
+            internal=internal,
+            mate_shift=mate_shift,
+            center_distance_mm=center_distance_mm,
+            backlash_mm=backlash_mm,
+            backlash_by=backlash_by,
+            bore_mm=bore_mm,
+            mate_bore_mm=mate_bore_mm,
+            outer_diameter_mm=outer_diameter_mm,
+            tolerance_mm=out.tolerance_mm,
+            curves=out.curves,
+            plate=plate,
+            animate=animate,
+            height=rack_height_mm,
+            kerf_mm=kerf_mm,
+            marks=marks,
+            allow_collision=allow_collision,
+            in_mesh=in_mesh,
         )
         return Job(out, lambda: out.encode(rack_parts(), apart=kerf_mm > 0.0))
     if rack_height_mm is not None:
@@ -286,7 +552,39 @@ def pair(
         raise click.UsageError(
             f"`pair` draws involute pairs and --profile {mate_systems()}, not {system.name}"
         )
-    spec = build_system_pair(system, kw) if system.needs_mate else build_pair(kw)
+    if system.needs_mate:
+        spec = build_system_pair(
+            system,
+            own=own,
+            tooth=pair_tooth,
+            module_mm=module,
+            teeth=teeth,
+            mate=mate,
+            backlash_mm=backlash_mm,
+            tolerance_mm=out.tolerance_mm,
+            curves=out.curves,
+            bore_mm=bore_mm,
+            mate_bore_mm=mate_bore_mm,
+        )
+    else:
+        spec = build_pair(
+            profile=PROFILES[0],
+            own={},
+            tooth=tooth,
+            module_mm=module,
+            teeth=teeth,
+            mate=mate,
+            internal=internal,
+            mate_shift=mate_shift,
+            center_distance_mm=center_distance_mm,
+            backlash_mm=backlash_mm,
+            backlash_by=backlash_by,
+            bore_mm=bore_mm,
+            mate_bore_mm=mate_bore_mm,
+            outer_diameter_mm=outer_diameter_mm,
+            tolerance_mm=out.tolerance_mm,
+            curves=out.curves,
+        )
 
     def make() -> bytes:
         from gearsvg.assembly.pair import laid_apart, pair_motion, pair_parts
@@ -296,7 +594,7 @@ def pair(
         from gearsvg.assembly.plate import PlateSpec
 
         parts = library(
-            lambda: pair_parts(spec, PlateSpec(axle_mm) if plate else None, kerf_mm, marks, plates)
+            lambda: pair_parts(spec, PlateSpec(axle_mm) if plate else None, kerf_mm, marks, copies)
         )
         if animate:
             return out.encode_animation(pair_motion(spec, rpm, marks))
@@ -331,18 +629,80 @@ Examples:
 @drawing_options
 @output_options
 def planetary(
-    animate: bool, rpm: float, kerf_mm: float, marks: bool, allow_collision: bool, **kw: Any
+    *,
+    # The size, and the set.
+    module_mm: float | None,
+    diametral_pitch: float | None,
+    circular_pitch: float | None,
+    units: str,
+    sun_teeth: int,
+    ring_teeth: int,
+    planets: int,
+    pressure_angle_deg: float,
+    fit: str,
+    backlash_mm: float | None,
+    outer_diameter_mm: float | None,
+    allow_collision: bool,
+    # What is drawn.
+    animate: bool,
+    rpm: float,
+    kerf_mm: float,
+    marks: bool,
+    # Where and how it is written.
+    output: str | None,
+    fmt_opt: str | None,
+    tolerance_mm: float | None,
+    precision: int | None,
+    stroke: str,
+    stroke_width_mm: float,
+    mark_color: str,
+    chord_tolerance_mm: float | None,
+    dxf_version: str,
+    dxf_curves: str,
+    sheet: tuple[float, float] | None,
+    margin: float | None,
 ) -> Job:
     """Draw a sun, (ring − sun)/2-tooth planets and a ring in mesh, with the carrier's axle marks.
 
     Sets that cannot be assembled with equally spaced planets, or whose planets collide,
     are refused with the reason.
     """
-    out = take_output(kw)
+    module = resolve_module(
+        module_mm=module_mm, diametral_pitch=diametral_pitch, circular_pitch=circular_pitch, units=units
+    )
+    out = Output(
+        output=output,
+        fmt_opt=fmt_opt,
+        tolerance_mm=tolerance_mm,
+        precision=precision,
+        stroke=stroke,
+        stroke_width_mm=stroke_width_mm,
+        mark_color=mark_color,
+        chord_tolerance_mm=chord_tolerance_mm,
+        dxf_version=dxf_version,
+        dxf_curves=dxf_curves,
+        units=units,
+        sheet=sheet,
+        margin=margin,
+    )
     check_animate(out, animate)
     from gearsvg.assembly.planetary import make_planetary
 
-    ps = library(lambda: make_planetary(**kw), usage=True)
+    ps = library(
+        lambda: make_planetary(
+            module_mm=module,
+            sun_teeth=sun_teeth,
+            ring_teeth=ring_teeth,
+            planets=planets,
+            pressure_angle_deg=pressure_angle_deg,
+            backlash_mm=backlash_mm,
+            fit=fit,
+            outer_diameter_mm=outer_diameter_mm,
+            tolerance_mm=out.tolerance_mm,
+            curves=out.curves,
+        ),
+        usage=True,
+    )
 
     def make() -> bytes:
         from gearsvg.assembly.planetary import planetary_meshes, planetary_motion, planetary_parts
@@ -394,13 +754,60 @@ Examples:
 @option("backlash", help=BACKLASH_HELP["rack"])
 @drawing_options
 @output_options
-def rack(rack_teeth: int | None, length_mm: float | None, kerf_mm: float, marks: bool, **kw: Any) -> Job:
+def rack(
+    *,
+    # The size.
+    module_mm: float | None,
+    diametral_pitch: float | None,
+    circular_pitch: float | None,
+    units: str,
+    rack_teeth: int | None,
+    length_mm: float | None,
+    # The teeth.
+    pressure_angle_deg: float,
+    fit: str,
+    shift: float,
+    height_mm: float | None,
+    fillet_coef: float | None,
+    backlash_mm: float,
+    # What is drawn.
+    kerf_mm: float,
+    marks: bool,
+    # Where and how it is written.
+    output: str | None,
+    fmt_opt: str | None,
+    tolerance_mm: float | None,
+    precision: int | None,
+    stroke: str,
+    stroke_width_mm: float,
+    mark_color: str,
+    chord_tolerance_mm: float | None,
+    dxf_version: str,
+    dxf_curves: str,
+    sheet: tuple[float, float] | None,
+    margin: float | None,
+) -> Job:
     """Draw a straight rack with the ISO 53 profile, its ends cut at half a space."""
-    out = take_output(kw)
-    # A rack is straight lines and exact arcs: nothing to fit, at any tolerance.
-    for key in ("fit", "tolerance_mm", "curves"):
-        kw.pop(key)
-    m = kw["module_mm"]
+    module = resolve_module(
+        module_mm=module_mm, diametral_pitch=diametral_pitch, circular_pitch=circular_pitch, units=units
+    )
+    out = Output(
+        output=output,
+        fmt_opt=fmt_opt,
+        tolerance_mm=tolerance_mm,
+        precision=precision,
+        stroke=stroke,
+        stroke_width_mm=stroke_width_mm,
+        mark_color=mark_color,
+        chord_tolerance_mm=chord_tolerance_mm,
+        dxf_version=dxf_version,
+        dxf_curves=dxf_curves,
+        units=units,
+        sheet=sheet,
+        margin=margin,
+    )
+    # A rack is straight lines and exact arcs: nothing to fit (--fit), at any tolerance.
+    m = module
     if (rack_teeth is None) == (length_mm is None):
         raise click.UsageError("give the rack's size once: --teeth N or --length L")
     if length_mm is not None:
@@ -415,7 +822,18 @@ def rack(rack_teeth: int | None, length_mm: float | None, kerf_mm: float, marks:
 
     assert rack_teeth is not None
     teeth = rack_teeth
-    spec = library(lambda: RackSpec(teeth=teeth, **kw), usage=True)
+    spec = library(
+        lambda: RackSpec(
+            module_mm=m,
+            teeth=teeth,
+            pressure_angle_deg=pressure_angle_deg,
+            shift=shift,
+            backlash_mm=backlash_mm,
+            height_mm=height_mm,
+            fillet_coef=fillet_coef,
+        ),
+        usage=True,
+    )
     return Job(out, lambda: out.encode([library(lambda: rack_part(spec, kerf_mm, marks))]))
 
 

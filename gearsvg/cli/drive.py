@@ -275,7 +275,7 @@ def _given(ctx: click.Context, name: str) -> bool:
 
 
 def _flag(ctx: click.Context, name: str) -> str:
-    param = next(p for p in ctx.command.params if p.name == name)
+    param = next(p for p in ctx.command.get_params(ctx) if p.name == name)
     return next(o for o in param.opts if o.startswith("--"))
 
 
@@ -285,56 +285,15 @@ DRIVE_ONLY = ("pins", "pin_circle_mm", "eccentricity_mm", "clearance_mm")
 
 
 def or_a_drive(command: click.Command) -> click.Command:
-    """``info``'s decorator (above ``@click.command``): with --pins, report a cycloidal drive
-    instead of a gear.
+    """``info``'s decorator (above ``@click.command``): the options of a cycloidal drive's
+    report, which ``info`` prints instead of a gear's with --pins (:func:`drive_instead`).
 
     It adds the disc's options, optional here and last in ``--help``, and makes ``-z`` optional
     too: without --pins a gear needs -z (and none of the drive's options); with --pins a drive
     needs --pin-diameter, --pin-circle and --eccentricity (and none of the gear's options but
     --json).
     """
-    gear_report = command.callback
-    assert gear_report is not None
     names = {p.name for p in command.params}
-
-    def report(
-        *,
-        pins: int | None,
-        pin_circle_mm: float | None,
-        eccentricity_mm: float | None,
-        clearance_mm: float | None,
-        **gear: Any,
-    ) -> Any:
-        ctx = click.get_current_context()
-        if pins is None:
-            extra = [k for k in DRIVE_ONLY if _given(ctx, k)]
-            if extra:
-                raise click.UsageError(f"{_flag(ctx, extra[0])} describes a cycloidal drive: give --pins too")
-            if gear["teeth"] is None:
-                raise click.UsageError("Missing option '-z' / '--teeth' (or --pins, for a cycloidal drive)")
-            return gear_report(**gear)
-        given = [k for k in gear if k not in ("as_json", "pin_diameter_mm") and _given(ctx, k)]
-        if given:
-            raise click.UsageError(f"{_flag(ctx, given[0])} describes a gear: it does not go with --pins")
-        needed = {
-            "pin_diameter_mm": gear["pin_diameter_mm"],
-            "pin_circle_mm": pin_circle_mm,
-            "eccentricity_mm": eccentricity_mm,
-        }
-        for k, v in needed.items():
-            if v is None:
-                raise click.UsageError(f"Missing option {_flag(ctx, k)} (a drive of --pins needs it)")
-        disc = build_disc(
-            pins=pins,
-            pin_diameter_mm=needed["pin_diameter_mm"],
-            pin_circle_mm=needed["pin_circle_mm"],
-            eccentricity_mm=needed["eccentricity_mm"],
-            clearance_mm=clearance_mm,
-        )
-        drive_info(disc, gear["as_json"])
-        return None
-
-    command.callback = report
     command.params = [
         made_option("teeth", required=False, help="Number of teeth z; or --pins, for a drive.")
         if p.name == "teeth"
@@ -348,3 +307,47 @@ def or_a_drive(command: click.Command) -> click.Command:
         if (OPTIONS[n].dest or n) not in names
     ]
     return command
+
+
+def drive_instead(
+    *,
+    pins: int | None,
+    pin_diameter_mm: float | None,
+    pin_circle_mm: float | None,
+    eccentricity_mm: float | None,
+    clearance_mm: float | None,
+    teeth: int | None,
+    as_json: bool,
+) -> bool:
+    """``info`` with --pins: print the drive's report and return True; without, check that
+    none of the drive's options is given, and that -z is, and return False."""
+    ctx = click.get_current_context()
+    if pins is None:
+        extra = [k for k in DRIVE_ONLY if _given(ctx, k)]
+        if extra:
+            raise click.UsageError(f"{_flag(ctx, extra[0])} describes a cycloidal drive: give --pins too")
+        if teeth is None:
+            raise click.UsageError("Missing option '-z' / '--teeth' (or --pins, for a cycloidal drive)")
+        return False
+    gear = [k for k in ctx.params if k not in (*DRIVE_ONLY, "as_json", "pin_diameter_mm")]
+    given = [k for k in gear if _given(ctx, k)]
+    if given:
+        raise click.UsageError(f"{_flag(ctx, given[0])} describes a gear: it does not go with --pins")
+    needed = {
+        "pin_diameter_mm": pin_diameter_mm,
+        "pin_circle_mm": pin_circle_mm,
+        "eccentricity_mm": eccentricity_mm,
+    }
+    for k, v in needed.items():
+        if v is None:
+            raise click.UsageError(f"Missing option {_flag(ctx, k)} (a drive of --pins needs it)")
+    assert pin_diameter_mm is not None and pin_circle_mm is not None and eccentricity_mm is not None
+    disc = build_disc(
+        pins=pins,
+        pin_diameter_mm=pin_diameter_mm,
+        pin_circle_mm=pin_circle_mm,
+        eccentricity_mm=eccentricity_mm,
+        clearance_mm=clearance_mm,
+    )
+    drive_info(disc, as_json)
+    return True

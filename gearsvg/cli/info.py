@@ -3,15 +3,17 @@
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from typing import TYPE_CHECKING, Any
 
 import click
 
 from gearsvg.cli.draw import build_pair
-from gearsvg.cli.drive import or_a_drive
+from gearsvg.cli.drive import drive_instead, or_a_drive
 from gearsvg.cli.jobs import library, warn
-from gearsvg.cli.options import BACKLASH_DEFAULT, BACKLASH_HELP, gear_options, option
+from gearsvg.cli.options import BACKLASH_DEFAULT, BACKLASH_HELP, ProfileCommand, gear_options, option
 from gearsvg.cli.profile import build_spec
+from gearsvg.cli.types import resolve_module
 from gearsvg.numfmt import fmt, quantize
 
 if TYPE_CHECKING:
@@ -72,6 +74,7 @@ def _json_value(v: float | int | str) -> float | int | str:
 
 @or_a_drive
 @click.command(
+    cls=ProfileCommand,
     epilog="""\b
 Examples:
   gearsvg info -m 3 -z 17 -a 25
@@ -79,7 +82,7 @@ Examples:
   gearsvg info -m 5 -z 24 --mate 52
   gearsvg info -m 5 -z 22 --mate 42 --internal --json
   gearsvg info --pins 11 --pin-diameter 5 --pin-circle 60 --eccentricity 1.5
-"""
+""",
 )
 @gear_options
 @option(
@@ -96,27 +99,101 @@ Examples:
 )
 @option("backlash-by", help="With --mate: how the backlash is made.")
 @option("json")
-def info(as_json: bool, mate: int | None, backlash_by: str, units: str, **kw: Any) -> None:
+def info(
+    *,
+    # The size, and the tooth system.
+    module_mm: float | None,
+    diametral_pitch: float | None,
+    circular_pitch: float | None,
+    units: str,
+    teeth: int | None,
+    profile: str,
+    system_options: Mapping[str, Any],
+    # The involute's teeth.
+    pressure_angle_deg: float,
+    fit: str,
+    internal: bool,
+    bore_mm: float | None,
+    outer_diameter_mm: float | None,
+    addendum_coef: float | None,
+    dedendum_coef: float | None,
+    fillet_coef: float | None,
+    shift: float | str,
+    root: str,
+    rack_tip_coef: float | None,
+    backlash_mm: float | None,
+    # The pair, with --mate.
+    mate: int | None,
+    backlash_by: str,
+    # A cycloidal drive instead, with --pins.
+    pins: int | None,
+    pin_circle_mm: float | None,
+    eccentricity_mm: float | None,
+    clearance_mm: float | None,
+    as_json: bool,
+) -> None:
     """Print a gear's dimensions, and with --mate the mesh data and warnings of the pair.
 
     With --mate, the gear given by -z is the pinion, and --internal makes the mate a ring.
     With --pins (instead of -m and -z), a cycloidal drive's reduction, lobes, pressure angles
     along the lobe and smallest radii of curvature.
     """
+    if drive_instead(
+        pins=pins,
+        pin_diameter_mm=system_options.get("pin_diameter_mm"),
+        pin_circle_mm=pin_circle_mm,
+        eccentricity_mm=eccentricity_mm,
+        clearance_mm=clearance_mm,
+        teeth=teeth,
+        as_json=as_json,
+    ):
+        return
     import json
 
     from gearsvg.cli.profile import system_named
 
-    system = system_named(kw.get("profile", "involute"))
+    assert teeth is not None
+    module = resolve_module(
+        module_mm=module_mm, diametral_pitch=diametral_pitch, circular_pitch=circular_pitch, units=units
+    )
+    tooth = {
+        "pressure_angle_deg": pressure_angle_deg,
+        "fit": fit,
+        "internal": internal,
+        "outer_diameter_mm": outer_diameter_mm,
+        "addendum_coef": addendum_coef,
+        "dedendum_coef": dedendum_coef,
+        "fillet_coef": fillet_coef,
+        "shift": shift,
+        "root": root,
+        "rack_tip_coef": rack_tip_coef,
+    }
+    system = system_named(profile)
     if system.needs_mate:
-        _system_info(mate, as_json, kw)
+        _system_info(
+            profile=profile,
+            own=system_options,
+            tooth=tooth,
+            module_mm=module,
+            teeth=teeth,
+            mate=mate,
+            backlash_mm=backlash_mm,
+            bore_mm=bore_mm,
+            as_json=as_json,
+        )
         return
     if mate is None:
-        if kw["backlash_mm"] is None:
-            kw["backlash_mm"] = 0.0
         from gearsvg.parts.checks import gear_warnings
 
-        spec = build_spec(**kw)
+        spec = build_spec(
+            profile=profile,
+            own=system_options,
+            tooth=tooth,
+            module_mm=module,
+            teeth=teeth,
+            backlash_mm=0.0 if backlash_mm is None else backlash_mm,
+            bore_mm=bore_mm,
+        )
         rows = _info_rows(spec)
         warnings = library(lambda: gear_warnings(spec))
         if as_json:
@@ -132,10 +209,25 @@ def info(as_json: bool, mate: int | None, backlash_by: str, units: str, **kw: An
 
     if not the_involute(system):
         raise click.UsageError(f"--mate applies to involute gears and --profile {mate_systems()}")
-    kw.update(mate=mate, backlash_by=backlash_by, mate_bore_mm=None)
-    if kw.pop("bore_mm") is not None:
+    if bore_mm is not None:
         raise click.UsageError("--bore is not used by info --mate")
-    pr = build_pair(kw)
+    pinion_tooth = {k: v for k, v in tooth.items() if k not in ("internal", "outer_diameter_mm")}
+    pr = build_pair(
+        profile=profile,
+        own=system_options,
+        tooth=pinion_tooth,
+        module_mm=module,
+        teeth=teeth,
+        mate=mate,
+        internal=internal,
+        mate_shift=0.0,
+        center_distance_mm=None,
+        backlash_mm=backlash_mm,
+        backlash_by=backlash_by,
+        bore_mm=None,
+        mate_bore_mm=None,
+        outer_diameter_mm=outer_diameter_mm,
+    )
     rep = library(lambda: mesh_report(pr))
     pin_rows, mate_rows, mesh_rows = _info_rows(pr.pinion), _info_rows(pr.mate), _mesh_rows(pr, rep)
     if as_json:
@@ -158,7 +250,18 @@ def info(as_json: bool, mate: int | None, backlash_by: str, units: str, **kw: An
         click.echo(f"warning: {w}")
 
 
-def _system_info(mate: int | None, as_json: bool, kw: dict[str, Any]) -> None:
+def _system_info(
+    *,
+    profile: str,
+    own: Mapping[str, Any],
+    tooth: Mapping[str, Any],
+    module_mm: float,
+    teeth: int,
+    mate: int | None,
+    backlash_mm: float | None,
+    bore_mm: float | None,
+    as_json: bool,
+) -> None:
     """``info --profile cycloidal|lantern --mate N``: both gears of the pair (the -z gear
     drives) and the mesh, checked by rotation (gearsvg.assembly.profile_mesh)."""
     import json
@@ -167,20 +270,20 @@ def _system_info(mate: int | None, as_json: bool, kw: dict[str, Any]) -> None:
     from gearsvg.assembly.profile_mesh import profile_mesh_dimensions
     from gearsvg.cli.profile import need_mate, own_options, take_profile
 
-    system = take_profile(kw)
-    mate = need_mate(system, mate)
-    if kw.pop("role", None) is not None:
+    system = take_profile(profile, own, tooth)
+    designed_for = need_mate(system, mate)
+    if own.get("role") is not None:
         raise click.UsageError("--role applies to `gear`; info --mate reports both gears")
-    own = own_options(system, kw)
+    options = own_options(system, {k: v for k, v in own.items() if k != "role"}, tooth)
     pr = library(
         lambda: build_profile_pair(
             system.name,
-            kw["module_mm"],
-            kw["teeth"],
-            mate,
-            backlash_mm=kw["backlash_mm"] or None,
-            bore_mm=kw.get("bore_mm"),
-            **own,
+            module_mm,
+            teeth,
+            designed_for,
+            backlash_mm=backlash_mm or None,
+            bore_mm=bore_mm,
+            **options,
         ),
         usage=True,
     )

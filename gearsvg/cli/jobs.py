@@ -24,6 +24,7 @@ from gearsvg.limits import MM_PER_INCH
 
 if TYPE_CHECKING:
     from gearsvg.geometry import Motion, Part
+    from gearsvg.parts.hub import HubSpec
     from gearsvg.writers.encode import EncodeOptions
 
 
@@ -202,23 +203,6 @@ class DrawingCommand(click.Command):
         return None
 
 
-OUTPUT_KEYS = (
-    "output",
-    "fmt_opt",
-    "tolerance_mm",
-    "precision",
-    "stroke",
-    "stroke_width_mm",
-    "mark_color",
-    "chord_tolerance_mm",
-    "dxf_version",
-    "dxf_curves",
-    "units",
-    "sheet",
-    "margin",
-)
-
-
 def output_precision(precision: int | None, tolerance_mm: float | None) -> int:
     """Decimals to write (gearsvg.numfmt.output_decimals); a precision too coarse for the
     tolerance is a usage error."""
@@ -229,14 +213,6 @@ def output_precision(precision: int | None, tolerance_mm: float | None) -> int:
     except ValueError as e:
         text = str(e).replace("precision", "--precision", 1).replace("tolerance", "--tolerance", 1)
         raise click.UsageError(text) from None
-
-
-def take_output(kw: dict[str, Any]) -> Output:
-    """Pop the output options from a command's keyword arguments, and put in their place how
-    the gears' curves are drawn for this output (``tolerance_mm``, ``curves``)."""
-    out = Output(**{k: kw.pop(k) for k in OUTPUT_KEYS})
-    kw.update(out.drawing)
-    return out
 
 
 #: The running command's options, while a :class:`Job` makes its bytes outside the command.
@@ -323,39 +299,57 @@ def warn(lines: tuple[str, ...] | list[str], prefix: str = "") -> None:
         click.echo(f"Warning: {WARNING_PREFIX.get()}{prefix}{w}", err=True)
 
 
-HUB_KEYS = (
-    "flat_mm",
-    "double_flat_mm",
-    "hex_mm",
-    "keyway",
-    "holes",
-    "hole_diameter_mm",
-    "hole_circle_mm",
-    "spokes",
-    "hub_mm",
-    "rim_mm",
-    "spoke_width_mm",
-    "corner_radius_mm",
-)
-
-
-def take_hub(kw: dict[str, Any]) -> dict[str, Any]:
-    """Pop the hub options and fold them into a HubSpec in ``kw['hub']``."""
+def hub_spec(
+    *,
+    bore_mm: float | None,
+    internal: bool,
+    flat_mm: float | None,
+    double_flat_mm: float | None,
+    hex_mm: float | None,
+    keyway: tuple[float, float] | str | None,
+    holes: int,
+    hole_diameter_mm: float | None,
+    hole_circle_mm: float | None,
+    spokes: int,
+    hub_mm: float | None,
+    rim_mm: float | None,
+    spoke_width_mm: float | None,
+    corner_radius_mm: float | None,
+) -> HubSpec:
+    """The HubSpec of the hub options: ``--keyway auto`` is DIN 6885-1's key for the bore; a
+    ring (``internal``) takes none of them."""
     from gearsvg.parts.hub import HubSpec, Keyway, din6885_keyway
 
-    opts = {k: kw.pop(k) for k in HUB_KEYS}
-    key = opts.pop("keyway")
-    if key == "auto":
-        bore = kw.get("bore_mm")
-        if bore is None:
+    if keyway == "auto":
+        if bore_mm is None:
             raise click.UsageError("--keyway auto needs --bore: the key is chosen by the bore")
+        bore = bore_mm
         key = library(lambda: din6885_keyway(bore), usage=True)
-    elif key is not None:
-        key = Keyway(*key)
-    if kw.get("internal") and (key is not None or any(v not in (None, 0) for v in opts.values())):
+    else:
+        key = None if keyway is None else Keyway(*keyway)
+    others = (flat_mm, double_flat_mm, hex_mm, holes, hole_diameter_mm, hole_circle_mm)
+    others_too = (spokes, hub_mm, rim_mm, spoke_width_mm, corner_radius_mm)
+    if internal and (key is not None or any(v not in (None, 0) for v in (*others, *others_too))):
         raise click.UsageError("bores, keyways, holes and spokes apply to external gears, not to a ring")
-    kw["hub"] = library(lambda: HubSpec(bore_mm=kw.get("bore_mm"), keyway=key, **opts), usage=True)
-    return kw
+    spec: HubSpec = library(
+        lambda: HubSpec(
+            bore_mm=bore_mm,
+            flat_mm=flat_mm,
+            double_flat_mm=double_flat_mm,
+            hex_mm=hex_mm,
+            keyway=key,
+            holes=holes,
+            hole_diameter_mm=hole_diameter_mm,
+            hole_circle_mm=hole_circle_mm,
+            spokes=spokes,
+            hub_mm=hub_mm,
+            rim_mm=rim_mm,
+            spoke_width_mm=spoke_width_mm,
+            corner_radius_mm=corner_radius_mm,
+        ),
+        usage=True,
+    )
+    return spec
 
 
 def check_animate(out: Output, animate: bool) -> None:

@@ -8,6 +8,7 @@ for its mate (``--mate``) takes none of the involute's.  A gear's spec is made b
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from typing import TYPE_CHECKING, Any
 
 import click
@@ -15,6 +16,7 @@ import click
 from gearsvg.cli.jobs import library
 
 if TYPE_CHECKING:
+    from gearsvg.parts.hub import HubSpec
     from gearsvg.parts.spec import GearSpec
     from gearsvg.profiles.system import ToothSystem
 
@@ -48,19 +50,20 @@ def system_named(profile: str) -> ToothSystem:
         raise click.BadParameter(str(e), param_hint="'--profile'") from None
 
 
-def take_profile(kw: dict[str, Any]) -> ToothSystem:
-    """Pop ``--profile``; refuse the options that do not apply to its system (popping the
-    other systems' own options)."""
+def take_profile(profile: str, own: Mapping[str, Any], tooth: Mapping[str, Any]) -> ToothSystem:
+    """The tooth system ``--profile`` names; refuse the options given that do not apply to it:
+    the other systems' own (``own``: the systems' options the command takes, by keyword) and
+    the involute's tooth options it does not take (``tooth``: those the command takes)."""
     from gearsvg.profiles.registry import declared_options
 
-    system = system_named(kw.pop("profile", "involute"))
-    own = {d.keyword for d in system.options}
+    system = system_named(profile)
+    mine = {d.keyword for d in system.options}
     for decl, systems in declared_options().values():
         key = decl.keyword
-        if key not in own and key in kw and kw.pop(key) != decl.default:
+        if key not in mine and key in own and own[key] != decl.default:
             raise click.UsageError(f"--{decl.name} applies to --profile {' or '.join(systems)}")
     for key, (default, flag) in INVOLUTE_ONLY.items():
-        if key not in system.shared and key in kw and kw.pop(key) != default:
+        if key not in system.shared and key in tooth and tooth[key] != default:
             raise click.UsageError(f"{flag} applies to involute gears, not to --profile {system.name}")
     return system
 
@@ -73,71 +76,103 @@ def need_mate(system: ToothSystem, mate: int | None) -> int:
     return mate
 
 
-def own_options(system: ToothSystem, kw: dict[str, Any]) -> dict[str, Any]:
-    """Pop the options its spec takes from ``kw``: its own, and the involute's tooth options it
-    takes (not the body's, such as a ring's outer diameter); None (not given) is left out."""
+def own_options(system: ToothSystem, own: Mapping[str, Any], tooth: Mapping[str, Any]) -> dict[str, Any]:
+    """The keywords its spec takes besides the size: its own options (from ``own``), and the
+    involute's tooth options it takes (from ``tooth``; not the body's, such as a ring's outer
+    diameter); None (not given) is left out."""
     from gearsvg.parts.spec import BODY_FIELDS
 
+    taken = {d.keyword: own[d.keyword] for d in system.options if d.spec and d.keyword in own}
     shared = [k for k in INVOLUTE_ONLY if k in system.shared and k not in BODY_FIELDS]
-    keys = [d.keyword for d in system.options if d.spec] + shared
-    taken = {k: kw.pop(k) for k in keys if k in kw}
+    taken.update({k: tooth[k] for k in shared if k in tooth})
     return {k: v for k, v in taken.items() if v is not None}
 
 
-def build_gear(system: ToothSystem, mate: int | None, kw: dict[str, Any]) -> GearSpec:
-    """The gear of ``system`` that ``gear`` draws, designed for a mate of ``mate`` teeth where
-    the system needs one: its teeth from the system's spec, its body from the rest of ``kw``."""
+def build_gear(
+    system: ToothSystem,
+    mate: int | None,
+    *,
+    module_mm: float,
+    teeth: int,
+    backlash_mm: float | None,
+    tolerance_mm: float | None,
+    curves: str,
+    own: Mapping[str, Any],
+    tooth: Mapping[str, Any],
+    bore_mm: float | None,
+    hub: HubSpec | None = None,
+) -> GearSpec:
+    """The gear of ``system`` that a command draws, designed for a mate of ``mate`` teeth where
+    the system needs one: its teeth from the system's spec (a backlash of 0: the standard's),
+    its body from the bore, the hub and, where the system takes it, a ring's outer diameter.
+    A shift of ``auto`` is the least shift without undercut (gearsvg.profiles.rackcut.auto_shift)."""
     from gearsvg.parts.spec import GearSpec
 
-    backlash = kw.pop("backlash_mm", None) or None  # 0: the standard's
-    module_mm, teeth = kw.pop("module_mm"), kw.pop("teeth")
-    tolerance_mm, curves = kw.pop("tolerance_mm", None), kw.pop("curves", "cubic")
-    own = own_options(system, kw)
-    tooth = library(
+    if tooth.get("shift") == "auto":
+        from gearsvg.profiles.rackcut import auto_shift
+
+        least = auto_shift(
+            teeth,
+            tooth["pressure_angle_deg"],
+            bool(tooth.get("internal")),
+            tooth.get("addendum_coef"),
+            tooth.get("dedendum_coef"),
+            tooth.get("rack_tip_coef"),
+        )
+        tooth = {**tooth, "shift": least}
+    options = own_options(system, own, tooth)
+    spec_of_teeth = library(
         lambda: system.spec(
             module_mm=module_mm,
             teeth=teeth,
             mate_teeth=mate,
-            backlash_mm=backlash,
+            backlash_mm=backlash_mm or None,
             tolerance_mm=tolerance_mm,
             curves=curves,
-            **own,
+            **options,
         ),
         usage=True,
     )
-    for d in system.options:
-        if not d.spec:
-            kw.pop(d.keyword, None)
-    spec: GearSpec = library(lambda: GearSpec.of(tooth, **kw), usage=True)
+    body: dict[str, Any] = {"bore_mm": bore_mm}
+    if "outer_diameter_mm" in system.shared and "outer_diameter_mm" in tooth:
+        body["outer_diameter_mm"] = tooth["outer_diameter_mm"]
+    if hub is not None:
+        body["hub"] = hub
+    spec: GearSpec = library(lambda: GearSpec.of(spec_of_teeth, **body), usage=True)
     return spec
 
 
-def standalone_gear(system: ToothSystem, kw: dict[str, Any]) -> GearSpec:
-    """A gear that stands alone (not designed for a mate), from CLI values; ``shift`` may be
-    ``auto``: the least shift without undercut."""
-    if kw.get("shift") == "auto":
-        from gearsvg.profiles.rackcut import auto_shift
-
-        kw["shift"] = auto_shift(
-            kw["teeth"],
-            kw["pressure_angle_deg"],
-            bool(kw.get("internal")),
-            kw.get("addendum_coef"),
-            kw.get("dedendum_coef"),
-            kw.get("rack_tip_coef"),
-        )
-    return build_gear(system, None, kw)
-
-
-def build_spec(**kw: Any) -> GearSpec:
+def build_spec(
+    *,
+    profile: str,
+    own: Mapping[str, Any],
+    tooth: Mapping[str, Any],
+    module_mm: float,
+    teeth: int,
+    backlash_mm: float | None = None,
+    tolerance_mm: float | None = None,
+    curves: str = "cubic",
+    bore_mm: float | None = None,
+) -> GearSpec:
     """An involute GearSpec from CLI values (another stand-alone system's where --profile names
     one); contradictions are usage errors, the rest geometry errors."""
-    system = take_profile(kw)  # refuses the other systems' options
+    system = take_profile(profile, own, tooth)  # refuses the other systems' options
     if system.needs_mate:
         raise click.UsageError(
             f"--profile {system.name} is drawn by `gear` and `pair`; this command reports involutes"
         )
-    return standalone_gear(system, kw)
+    return build_gear(
+        system,
+        None,
+        module_mm=module_mm,
+        teeth=teeth,
+        backlash_mm=backlash_mm,
+        tolerance_mm=tolerance_mm,
+        curves=curves,
+        own=own,
+        tooth=tooth,
+        bore_mm=bore_mm,
+    )
 
 
 def mate_systems() -> str:

@@ -49,9 +49,12 @@ class Bounded(click.ParamType):  # type: ignore[type-arg]
         return int(x) if self.integer else x
 
 
-def resolve_module(kw: dict[str, Any]) -> float:
-    """The module from exactly one of --module, --diametral-pitch and --circular-pitch."""
-    m, dp, cp = kw.pop("module_mm"), kw.pop("diametral_pitch"), kw.pop("circular_pitch")
+def resolve_module(
+    *, module_mm: float | None, diametral_pitch: float | None, circular_pitch: float | None, units: str
+) -> float:
+    """The module from exactly one of --module, --diametral-pitch and --circular-pitch (a
+    circular pitch in ``units``)."""
+    m, dp, cp = module_mm, diametral_pitch, circular_pitch
     given = [
         name
         for name, v in (("--module", m), ("--diametral-pitch", dp), ("--circular-pitch", cp))
@@ -66,10 +69,11 @@ def resolve_module(kw: dict[str, Any]) -> float:
         m, what = MM_PER_INCH / dp, f"--diametral-pitch {fmt_mm(dp)}"
     elif cp is not None:
         m, what = (
-            cp * (MM_PER_INCH if kw.get("units") == "in" else 1.0) / math.pi,
+            cp * (MM_PER_INCH if units == "in" else 1.0) / math.pi,
             f"--circular-pitch {fmt_mm(cp)}",
         )
     else:
+        assert m is not None
         return float(m)
     lim = LIMITS["module"]
     if not lim.contains(m):
@@ -225,21 +229,32 @@ class Opt:
             return click.Choice(list(self.choices))
         return None
 
-    def decorator(self) -> Callable[[F], F]:
+    def _click_options(self) -> tuple[list[str], dict[str, Any]]:
+        """The declarations and keywords of its click option."""
         decls = [d for d in (self.short, f"--{self.name}", self.dest) if d is not None]
-        kw: dict[str, Any] = {"help": self.help, "cls": GearsvgOption}
+        attrs: dict[str, Any] = {"help": self.help}
         if self.flag:
-            kw["is_flag"] = True
+            attrs["is_flag"] = True
         else:
-            kw["type"] = self.param_type()
+            attrs["type"] = self.param_type()
             if not (self.required and self.default is None):
                 # A required option has no default: click checks that it is given only then.
-                kw["default"] = self.default
+                attrs["default"] = self.default
             if self.show_default:
-                kw["show_default"] = True
+                attrs["show_default"] = True
             if self.required:
-                kw["required"] = True
+                attrs["required"] = True
             if self.metavar is not None:
-                kw["metavar"] = self.metavar
-            kw.update(allowed=self.allowed(), default_text=self.default_text)
-        return click.option(*decls, **kw)
+                attrs["metavar"] = self.metavar
+            attrs.update(allowed=self.allowed(), default_text=self.default_text)
+        return decls, attrs
+
+    def decorator(self) -> Callable[[F], F]:
+        decls, attrs = self._click_options()
+        return click.option(*decls, cls=GearsvgOption, **attrs)
+
+    def param(self) -> click.Option:
+        """The click option itself, for a command that adds it as it parses (a registered tooth
+        system's own option: gearsvg.cli.options.ProfileCommand)."""
+        decls, attrs = self._click_options()
+        return GearsvgOption(decls, **attrs)
