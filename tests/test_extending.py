@@ -93,3 +93,47 @@ def test_an_unknown_system_is_refused_naming_the_registered_ones(python: Path, t
     done = gearsvg(python, tmp_path, "gear", "--profile", "strait", "-m", "2", "-z", "20")
     assert done.returncode == 2
     assert "'strait' is not one of 'involute', 'cycloidal', 'lantern', 'straight'." in done.stderr
+
+
+@pytest.mark.slow(15)
+def test_a_registered_system_takes_its_own_option(python: Path, tmp_path: Path) -> None:
+    args = ("--profile", "straight", "-m", "2", "-z", "20")
+    plain = gearsvg(python, tmp_path, "gear", *args, "-o", "plain.svg")
+    low = gearsvg(python, tmp_path, "gear", *args, "--tip-height", "0.8", "-o", "low.svg")
+    assert plain.returncode == 0 and low.returncode == 0, low.stderr
+    assert (tmp_path / "plain.svg").read_bytes() != (tmp_path / "low.svg").read_bytes()
+    done = gearsvg(python, tmp_path, "info", *args, "--tip-height", "0.8")
+    assert done.returncode == 0, done.stderr
+    assert "tip diameter                    43.2 mm" in done.stdout
+    shown = gearsvg(python, tmp_path, "gear", "--profile", "straight", "--help")
+    assert "--tip-height" in shown.stdout
+    assert "--tip-height" not in gearsvg(python, tmp_path, "gear", "--help").stdout
+
+
+@pytest.mark.slow(10)
+def test_batch_takes_a_registered_system_s_own_option(python: Path, tmp_path: Path) -> None:
+    (tmp_path / "parts.toml").write_text(
+        '[[gear]]\noutput = "a.svg"\nprofile = "straight"\nmodule = 2\nteeth = 20\ntip-height = 0.8\n',
+        encoding="utf-8",
+    )
+    done = gearsvg(python, tmp_path, "batch", "parts.toml")
+    assert done.returncode == 0, done.stderr
+    low = gearsvg(
+        python, tmp_path, "gear", "--profile", "straight", "-m", "2", "-z", "20", "--tip-height", "0.8"
+    )
+    assert (tmp_path / "a.svg").read_text(encoding="utf-8") == low.stdout
+
+
+@pytest.mark.slow(10)
+def test_a_registered_system_s_option_is_refused_for_another_profile(python: Path, tmp_path: Path) -> None:
+    done = gearsvg(python, tmp_path, "gear", "-m", "2", "-z", "20", "--tip-height", "0.8", "-o", "g.svg")
+    assert done.returncode == 2
+    assert "No such option '--tip-height'" in done.stderr
+    assert not (tmp_path / "g.svg").exists()
+    (tmp_path / "parts.toml").write_text(
+        '[[gear]]\noutput = "a.svg"\nprofile = "involute"\nmodule = 2\nteeth = 20\ntip-height = 0.8\n',
+        encoding="utf-8",
+    )
+    done = gearsvg(python, tmp_path, "batch", "parts.toml")
+    assert done.returncode == 2
+    assert "gear[1]: unknown key 'tip-height'" in done.stderr

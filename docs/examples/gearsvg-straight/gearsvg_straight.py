@@ -1,7 +1,8 @@
 """Straight-sided teeth for gearsvg: an example tooth system, registered through the entry
 point group ``gearsvg.tooth_systems`` (see gearsvg's docs/extending.md).
 
-A tooth of module m on z teeth: pitch radius r = m·z/2, tip r + m, root r − 1.25·m; its
+A tooth of module m on z teeth: pitch radius r = m·z/2, tip r + a·m (a: --tip-height, 1 by
+default), root r − 1.25·m; its
 thickness on the pitch circle π·m/2 − jt/2 (jt the backlash); each flank the straight line
 through its pitch point at the pressure angle φ to the radius there, narrowing outwards.
 """
@@ -36,12 +37,15 @@ class StraightSpec(Diameters):
     backlash_mm: float = 0.0
     tolerance_mm: float | None = None
     curves: str = "cubic"
+    #: The tip's height above the pitch circle × m (--tip-height).
+    tip_height: float = ADDENDUM
 
     def __post_init__(self) -> None:
         check_range("module", self.module_mm)
         check_range("teeth", self.teeth)
         check_range("pressure-angle", self.pressure_angle_deg)
         check_range("backlash", self.backlash_mm)
+        check_range("addendum", self.tip_height, "tip-height")
         if self.flank_point(self.root_radius_mm)[1] <= -math.pi / self.teeth:
             raise ValueError(f"teeth {self.teeth}: the spaces close below the pitch circle; give more teeth")
         if self.flank_point(self.tip_radius_mm)[1] <= 0.0:
@@ -55,7 +59,7 @@ class StraightSpec(Diameters):
 
     @property
     def tip_radius_mm(self) -> float:
-        return self.pitch_radius_mm + ADDENDUM * self.module_mm
+        return self.pitch_radius_mm + self.tip_height * self.module_mm
 
     @property
     def root_radius_mm(self) -> float:
@@ -100,7 +104,7 @@ def straight_period(spec: StraightSpec, offset_mm: float = 0.0) -> Period:
     return Period(segments, 2.0 * half, ())
 
 
-_LABELS = dict(COMMON_LABELS, pressure_angle_deg="flank angle")
+_LABELS = dict(COMMON_LABELS, pressure_angle_deg="flank angle", tip_height="tip height × m")
 
 
 class StraightSystem:
@@ -108,7 +112,16 @@ class StraightSystem:
 
     name = "straight"
     summary = "straight (straight-sided teeth, an example)"
-    options: tuple[OptionDecl, ...] = ()
+    #: Its own option: a click option when --profile straight is given (gearsvg adds it then).
+    options: tuple[OptionDecl, ...] = (
+        OptionDecl(
+            "tip-height",
+            limit="addendum",
+            default=ADDENDUM,
+            show_default=True,
+            help="Straight teeth: the tip's height above the pitch circle × m.",
+        ),
+    )
     shared = frozenset({"pressure_angle_deg"})
     needs_mate = False
 
@@ -122,9 +135,12 @@ class StraightSystem:
         tolerance_mm: float | None = None,
         curves: str = "cubic",
         pressure_angle_deg: float = 20.0,
+        tip_height: float = ADDENDUM,
         **options: Any,
     ) -> StraightSpec:
-        return StraightSpec(module_mm, teeth, pressure_angle_deg, backlash_mm or 0.0, tolerance_mm, curves)
+        return StraightSpec(
+            module_mm, teeth, pressure_angle_deg, backlash_mm or 0.0, tolerance_mm, curves, tip_height
+        )
 
     def period(self, spec: StraightSpec, offset_mm: float = 0.0) -> Period:
         return straight_period(spec, offset_mm)
@@ -142,6 +158,7 @@ class StraightSystem:
             "teeth": spec.teeth,
             "pressure_angle_deg": spec.pressure_angle_deg,
             "pitch_diameter_mm": spec.pitch_diameter_mm,
+            "tip_height": spec.tip_height,
             "tip_diameter_mm": spec.tip_diameter_mm,
             "root_diameter_mm": spec.root_diameter_mm,
             "circular_pitch_mm": spec.circular_pitch_mm,
