@@ -103,20 +103,20 @@ def accuracy(
         raise click.BadParameter(f"{plot_path!r} is not an .svg file", param_hint="'--plot'")
     curves = "cubic" if fmt_opt == "svg" or dxf_curves == "spline" else dxf_curves[:-1]
     decimals = output_precision(precision, tolerance_mm)
-    from gearsvg.cli.profile import mate_systems, system_named, the_involute
+    from gearsvg.cli.profile import involute_options, mate_systems, system_named, the_involute
 
-    tooth = {
-        "pressure_angle_deg": pressure_angle_deg,
-        "fit": fit,
-        "internal": internal,
-        "outer_diameter_mm": outer_diameter_mm,
-        "addendum_coef": addendum_coef,
-        "dedendum_coef": dedendum_coef,
-        "fillet_coef": fillet_coef,
-        "shift": shift,
-        "root": root,
-        "rack_tip_coef": rack_tip_coef,
-    }
+    tooth = involute_options(
+        pressure_angle_deg=pressure_angle_deg,
+        fit=fit,
+        internal=internal,
+        outer_diameter_mm=outer_diameter_mm,
+        addendum_coef=addendum_coef,
+        dedendum_coef=dedendum_coef,
+        fillet_coef=fillet_coef,
+        shift=shift,
+        root=root,
+        rack_tip_coef=rack_tip_coef,
+    )
     if not the_involute(system_named(profile)):
         if plot_path is not None:
             raise click.UsageError("--plot draws the involute's deviation; give --profile involute")

@@ -128,7 +128,7 @@ def gear(
     margin: float | None,
 ) -> Job:
     """Draw one gear as SVG or DXF."""
-    from gearsvg.cli.profile import build_gear, mate_systems, need_mate, take_profile
+    from gearsvg.cli.profile import build_gear, involute_options, mate_systems, need_mate, take_profile
 
     module = resolve_module(
         module_mm=module_mm, diametral_pitch=diametral_pitch, circular_pitch=circular_pitch, units=units
@@ -149,18 +149,18 @@ def gear(
         margin=margin,
     )
     own = {**system_options, "plates": plates}
-    tooth = {
-        "pressure_angle_deg": pressure_angle_deg,
-        "fit": fit,
-        "internal": internal,
-        "outer_diameter_mm": outer_diameter_mm,
-        "addendum_coef": addendum_coef,
-        "dedendum_coef": dedendum_coef,
-        "fillet_coef": fillet_coef,
-        "shift": shift,
-        "root": root,
-        "rack_tip_coef": rack_tip_coef,
-    }
+    tooth = involute_options(
+        pressure_angle_deg=pressure_angle_deg,
+        fit=fit,
+        internal=internal,
+        outer_diameter_mm=outer_diameter_mm,
+        addendum_coef=addendum_coef,
+        dedendum_coef=dedendum_coef,
+        fillet_coef=fillet_coef,
+        shift=shift,
+        root=root,
+        rack_tip_coef=rack_tip_coef,
+    )
     system = take_profile(profile, own, tooth)
     if not system.needs_mate and mate is not None:
         raise click.UsageError(f"--mate applies to --profile {mate_systems()}; draw a pair with `pair`")

@@ -150,24 +150,24 @@ def info(
         return
     import json
 
-    from gearsvg.cli.profile import system_named
+    from gearsvg.cli.profile import involute_options, system_named
 
     assert teeth is not None
     module = resolve_module(
         module_mm=module_mm, diametral_pitch=diametral_pitch, circular_pitch=circular_pitch, units=units
     )
-    tooth = {
-        "pressure_angle_deg": pressure_angle_deg,
-        "fit": fit,
-        "internal": internal,
-        "outer_diameter_mm": outer_diameter_mm,
-        "addendum_coef": addendum_coef,
-        "dedendum_coef": dedendum_coef,
-        "fillet_coef": fillet_coef,
-        "shift": shift,
-        "root": root,
-        "rack_tip_coef": rack_tip_coef,
-    }
+    tooth = involute_options(
+        pressure_angle_deg=pressure_angle_deg,
+        fit=fit,
+        internal=internal,
+        outer_diameter_mm=outer_diameter_mm,
+        addendum_coef=addendum_coef,
+        dedendum_coef=dedendum_coef,
+        fillet_coef=fillet_coef,
+        shift=shift,
+        root=root,
+        rack_tip_coef=rack_tip_coef,
+    )
     system = system_named(profile)
     if system.needs_mate:
         _system_info(

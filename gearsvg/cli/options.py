@@ -514,15 +514,17 @@ _REGISTERED_PARAMS = "gearsvg.registered_params"
 
 
 def profile_named(args: list[str]) -> str | None:
-    """The value of ``--profile`` among a command's arguments, before any parsing."""
+    """The value of ``--profile`` among a command's arguments, before any parsing (the last
+    one given, as click takes it)."""
+    found = None
     for i, arg in enumerate(args):
         if arg == "--":
             break
         if arg == "--profile" and i + 1 < len(args):
-            return args[i + 1]
-        if arg.startswith("--profile="):
-            return arg.partition("=")[2]
-    return None
+            found = args[i + 1]
+        elif arg.startswith("--profile="):
+            found = arg.partition("=")[2]
+    return found
 
 
 class ProfileCommand(click.Command):

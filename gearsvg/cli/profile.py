@@ -40,6 +40,36 @@ INVOLUTE_ONLY: dict[str, tuple[Any, str]] = {
 }
 
 
+def involute_options(
+    *,
+    pressure_angle_deg: float,
+    fit: str,
+    internal: bool,
+    outer_diameter_mm: float | None,
+    addendum_coef: float | None,
+    dedendum_coef: float | None,
+    fillet_coef: float | None,
+    shift: float | str,
+    root: str,
+    rack_tip_coef: float | None,
+) -> dict[str, Any]:
+    """One gear's involute tooth options, as ``gear``, ``info`` and ``accuracy`` take them, by
+    their keywords (:data:`INVOLUTE_ONLY`): what :func:`take_profile` checks and
+    :func:`build_gear` draws."""
+    return {
+        "pressure_angle_deg": pressure_angle_deg,
+        "fit": fit,
+        "internal": internal,
+        "outer_diameter_mm": outer_diameter_mm,
+        "addendum_coef": addendum_coef,
+        "dedendum_coef": dedendum_coef,
+        "fillet_coef": fillet_coef,
+        "shift": shift,
+        "root": root,
+        "rack_tip_coef": rack_tip_coef,
+    }
+
+
 def system_named(profile: str) -> ToothSystem:
     """The tooth system ``--profile`` names (gearsvg.profiles.registry.get)."""
     from gearsvg.profiles.registry import get
