@@ -15,7 +15,7 @@ file: outputs are written last, atomically (gearsvg.fileio.write_atomic).
 
 The package: this module (the group, :func:`main` and the signals), ``options`` (every
 option, declared once), ``jobs`` (Output, Job, the atomic write, warnings) and one module per
-command family: ``draw`` (gear, pair, planetary, rack), ``drive`` (cycloidal-drive), ``info``,
+command family: ``draw`` (gear, pair, planetary), ``rack``, ``drive`` (cycloidal-drive), ``info``,
 ``accuracy`` and ``batch``.
 
 Start-up matters (gearsvg runs from makefiles, dozens of times a build): the group names its
@@ -51,7 +51,7 @@ COMMANDS = {
     "pair": "gearsvg.cli.draw:pair",
     "info": "gearsvg.cli.info:info",
     "accuracy": "gearsvg.cli.accuracy:accuracy",
-    "rack": "gearsvg.cli.draw:rack",
+    "rack": "gearsvg.cli.rack:rack",
     "planetary": "gearsvg.cli.draw:planetary",
     "batch": "gearsvg.cli.batch:batch",
     "cycloidal-drive": "gearsvg.cli.drive:cycloidal_drive",

@@ -9,8 +9,8 @@ from typing import TYPE_CHECKING, Any
 import click
 
 from gearsvg.cli.jobs import library, output_precision, write_output
-from gearsvg.cli.options import ProfileCommand, gear_options, option
-from gearsvg.cli.profile import build_spec
+from gearsvg.cli.options import gear_options, option
+from gearsvg.cli.profile import ProfileCommand, build_spec
 from gearsvg.cli.types import resolve_module
 from gearsvg.numfmt import DEFAULT_DECIMALS, fmt, fmt_mm, quantize
 

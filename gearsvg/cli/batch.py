@@ -41,13 +41,18 @@ from typing import Any, NamedTuple
 
 import click
 
-from gearsvg.cli.draw import COMMANDS
+from gearsvg.cli.draw import COMMANDS as DRAWING
 from gearsvg.cli.jobs import WARNING_PREFIX, Job, write_output
-from gearsvg.cli.options import ProfileCommand, option
+from gearsvg.cli.options import option
+from gearsvg.cli.profile import ProfileCommand
+from gearsvg.cli.rack import rack
 from gearsvg.numfmt import fmt_mm
 
 #: The commands whose drawings a batch may hold, in the order they are named in messages.
 KINDS = ("gear", "pair", "planetary", "rack")
+
+#: The drawing commands, by name: what ``batch`` entries name.
+COMMANDS: dict[str, click.Command] = {**DRAWING, "rack": rack}
 
 #: At most this many entries in one file: ten thousand gears take about a minute.
 MAX_ENTRIES = 10_000

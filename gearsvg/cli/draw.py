@@ -1,4 +1,4 @@
-"""The drawing commands: ``gear``, ``pair``, ``planetary`` and ``rack``.
+"""The drawing commands: ``gear``, ``pair`` and ``planetary`` (``rack``: gearsvg.cli.rack).
 
 Each checks its options and returns a :class:`~gearsvg.cli.jobs.Job`, which the command
 (a :class:`~gearsvg.cli.jobs.DrawingCommand`) then runs and ``batch`` checks before it runs any.
@@ -6,7 +6,6 @@ Each checks its options and returns a :class:`~gearsvg.cli.jobs.Job`, which the 
 
 from __future__ import annotations
 
-import math
 from collections.abc import Callable, Mapping
 from typing import TYPE_CHECKING, Any
 
@@ -25,7 +24,6 @@ from gearsvg.cli.options import (
     BACKLASH_DEFAULT,
     BACKLASH_HELP,
     RING_RIM_HELP,
-    ProfileCommand,
     drawing_options,
     gear_options,
     hub_options,
@@ -35,22 +33,20 @@ from gearsvg.cli.options import (
     pair_options,
     size_options,
 )
-from gearsvg.cli.profile import build_spec
+from gearsvg.cli.profile import ProfileCommand, build_pair, build_spec, build_system_pair
 from gearsvg.cli.types import resolve_module
-from gearsvg.numfmt import fmt_mm
 from gearsvg.profiles.registry import PROFILES
 
 if TYPE_CHECKING:
     from gearsvg.assembly.mesh import MeshReport, PairSpec
     from gearsvg.geometry import Part
-    from gearsvg.profiles.system import ToothSystem
 
 
 # --------------------------------------------------------------------------- gear
 
 
 class ProfileDrawingCommand(DrawingCommand, ProfileCommand):
-    """A drawing command that takes --profile (gearsvg.cli.options.ProfileCommand)."""
+    """A drawing command that takes --profile (gearsvg.cli.profile.ProfileCommand)."""
 
 
 @click.command(
@@ -209,105 +205,6 @@ def gear(
 
 
 # --------------------------------------------------------------------------- pair
-
-
-def build_pair(
-    *,
-    profile: str,
-    own: Mapping[str, Any],
-    tooth: Mapping[str, Any],
-    module_mm: float,
-    teeth: int,
-    mate: int,
-    internal: bool,
-    mate_shift: float | str,
-    center_distance_mm: float | None,
-    backlash_mm: float | None,
-    backlash_by: str,
-    bore_mm: float | None,
-    mate_bore_mm: float | None,
-    outer_diameter_mm: float | None,
-    tolerance_mm: float | None = None,
-    curves: str = "cubic",
-) -> PairSpec:
-    """An involute pair (gearsvg.assembly.pair.build_pair): the pinion of ``teeth`` and its
-    ``tooth`` options, and its mate of ``mate`` teeth, a ring where ``internal``.
-
-    With --center-distance, the shifts are solved for (gearsvg.assembly.mesh.shifts_for_distance).
-    """
-    from gearsvg.assembly.pair import build_pair as pair_of
-
-    if internal and mate_bore_mm is not None:
-        raise click.UsageError(
-            "--mate-bore applies to an external mate; a ring's size is set by --outer-diameter"
-        )
-    if not internal and outer_diameter_mm is not None:
-        raise click.UsageError("--outer-diameter applies to a ring mate (--internal)")
-    if center_distance_mm is not None and (tooth["shift"] != 0.0 or mate_shift != 0.0):
-        raise click.UsageError("--center-distance chooses the shifts: give neither --shift nor --mate-shift")
-    pinion = build_spec(
-        profile=profile,
-        own=own,
-        tooth=tooth,
-        module_mm=module_mm,
-        teeth=teeth,
-        tolerance_mm=tolerance_mm,
-        curves=curves,
-        bore_mm=bore_mm,
-    )
-    pair: PairSpec = library(
-        lambda: pair_of(
-            pinion,
-            mate,
-            internal=internal,
-            backlash_mm=backlash_mm,
-            backlash_by=backlash_by,
-            mate_shift=mate_shift,
-            center_distance_mm=center_distance_mm,
-            mate_bore_mm=mate_bore_mm,
-            outer_diameter_mm=outer_diameter_mm,
-        ),
-        usage=True,
-    )
-    return pair
-
-
-def build_system_pair(
-    system: ToothSystem,
-    *,
-    own: Mapping[str, Any],
-    tooth: Mapping[str, Any],
-    module_mm: float,
-    teeth: int,
-    mate: int,
-    backlash_mm: float | None,
-    tolerance_mm: float | None,
-    curves: str,
-    bore_mm: float | None,
-    mate_bore_mm: float | None,
-) -> PairSpec:
-    """A pair of a system designed for its mate, from the pair options:
-    gearsvg.assembly.pair.build_profile_pair."""
-    from gearsvg.assembly.pair import build_profile_pair
-    from gearsvg.cli.profile import own_options
-
-    options = own_options(system, own, tooth)
-    pair: PairSpec = library(
-        lambda: build_profile_pair(
-            system.name,
-            module_mm,
-            teeth,
-            mate,
-            backlash_mm=backlash_mm,
-            **options,
-            tolerance_mm=tolerance_mm,
-            curves=curves,
-            bore_mm=bore_mm,
-            mate_bore_mm=mate_bore_mm,
-        ),
-        usage=True,
-    )
-    return pair
 
 
 def report_mesh(
@@ -720,122 +617,5 @@ def planetary(
     return Job(out, make)
 
 
-@click.command(
-    cls=DrawingCommand,
-    epilog="""\b
-Examples:
-  gearsvg rack -m 2 --teeth 20 -o rack.svg
-  gearsvg rack -m 1 --length 150 --height 5 -o rack.dxf
-  gearsvg rack --diametral-pitch 24 --teeth 30 --units in -o rack.svg
-""",
-)
-@size_options(
-    option(
-        "teeth",
-        dest="rack_teeth",
-        short=None,
-        limit="rack-teeth",
-        required=False,
-        help="Number of teeth; or give --length.",
-    )
-)
-@option("length")
-@option(
-    "shift",
-    auto=False,
-    help="Profile shift coefficient: the teeth x·m higher, thicker on the pitch line.",
-)
-@option("height")
-@option(
-    "fillet",
-    help="Root fillet radius × m.",
-    default_text="0.38, less where it does not fit the space (0.318 at 25°)",
-)
-@option("backlash", help=BACKLASH_HELP["rack"])
-@drawing_options
-@output_options
-def rack(
-    *,
-    # The size.
-    module_mm: float | None,
-    diametral_pitch: float | None,
-    circular_pitch: float | None,
-    units: str,
-    rack_teeth: int | None,
-    length_mm: float | None,
-    # The teeth.
-    pressure_angle_deg: float,
-    fit: str,
-    shift: float,
-    height_mm: float | None,
-    fillet_coef: float | None,
-    backlash_mm: float,
-    # What is drawn.
-    kerf_mm: float,
-    marks: bool,
-    # Where and how it is written.
-    output: str | None,
-    fmt_opt: str | None,
-    tolerance_mm: float | None,
-    precision: int | None,
-    stroke: str,
-    stroke_width_mm: float,
-    mark_color: str,
-    chord_tolerance_mm: float | None,
-    dxf_version: str,
-    dxf_curves: str,
-    sheet: tuple[float, float] | None,
-    margin: float | None,
-) -> Job:
-    """Draw a straight rack with the ISO 53 profile, its ends cut at half a space."""
-    module = resolve_module(
-        module_mm=module_mm, diametral_pitch=diametral_pitch, circular_pitch=circular_pitch, units=units
-    )
-    out = Output(
-        output=output,
-        fmt_opt=fmt_opt,
-        tolerance_mm=tolerance_mm,
-        precision=precision,
-        stroke=stroke,
-        stroke_width_mm=stroke_width_mm,
-        mark_color=mark_color,
-        chord_tolerance_mm=chord_tolerance_mm,
-        dxf_version=dxf_version,
-        dxf_curves=dxf_curves,
-        units=units,
-        sheet=sheet,
-        margin=margin,
-    )
-    # A rack is straight lines and exact arcs: nothing to fit (--fit), at any tolerance.
-    m = module
-    if (rack_teeth is None) == (length_mm is None):
-        raise click.UsageError("give the rack's size once: --teeth N or --length L")
-    if length_mm is not None:
-        from gearsvg.parts.rack import teeth_in_length
-
-        rack_teeth = teeth_in_length(m, length_mm)
-        if rack_teeth < 1:
-            raise click.UsageError(
-                f"--length {fmt_mm(length_mm)} mm is shorter than one pitch ({fmt_mm(math.pi * m)} mm)"
-            )
-    from gearsvg.parts.rack import RackSpec, rack_part
-
-    assert rack_teeth is not None
-    teeth = rack_teeth
-    spec = library(
-        lambda: RackSpec(
-            module_mm=m,
-            teeth=teeth,
-            pressure_angle_deg=pressure_angle_deg,
-            shift=shift,
-            backlash_mm=backlash_mm,
-            height_mm=height_mm,
-            fillet_coef=fillet_coef,
-        ),
-        usage=True,
-    )
-    return Job(out, lambda: out.encode([library(lambda: rack_part(spec, kerf_mm, marks))]))
-
-
-#: The drawing commands, by name: what ``batch`` entries name.
-COMMANDS: dict[str, click.Command] = {"gear": gear, "pair": pair, "planetary": planetary, "rack": rack}
+#: The drawing commands of this module, by name (``batch`` entries name them, and ``rack``).
+COMMANDS: dict[str, click.Command] = {"gear": gear, "pair": pair, "planetary": planetary}

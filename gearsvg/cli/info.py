@@ -8,11 +8,10 @@ from typing import TYPE_CHECKING, Any
 
 import click
 
-from gearsvg.cli.draw import build_pair
 from gearsvg.cli.drive import drive_instead, or_a_drive
 from gearsvg.cli.jobs import library, warn
-from gearsvg.cli.options import BACKLASH_DEFAULT, BACKLASH_HELP, ProfileCommand, gear_options, option
-from gearsvg.cli.profile import build_spec
+from gearsvg.cli.options import BACKLASH_DEFAULT, BACKLASH_HELP, gear_options, option
+from gearsvg.cli.profile import ProfileCommand, build_pair, build_spec
 from gearsvg.cli.types import resolve_module
 from gearsvg.numfmt import fmt, quantize
 

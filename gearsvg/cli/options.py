@@ -15,8 +15,6 @@ from collections.abc import Callable
 from dataclasses import replace
 from typing import Any, TypeVar
 
-import click
-
 from gearsvg.cli.types import Opt
 from gearsvg.limits import (
     DEFAULT_BACKLASH_PER_MODULE,
@@ -57,7 +55,7 @@ def _profile_help() -> str:
     return f"{', '.join(summaries[:-1])} or {summaries[-1]}"
 
 
-def _opt(decl: OptionDecl) -> Opt:
+def system_option(decl: OptionDecl) -> Opt:
     """A tooth system's option (plain data) as the command line declares it."""
     return Opt(
         decl.name,
@@ -444,7 +442,7 @@ OPTIONS: dict[str, Opt] = {
             show_default=True,
             help=f"Tooth system: {_profile_help()}.",
         ),
-        *(_opt(decl) for decl, _ in declared_options().values()),
+        *(system_option(decl) for decl, _ in declared_options().values()),
     )
 }
 
@@ -504,84 +502,6 @@ def gear_options(f: F) -> F:
 
 #: The tooth system and what the built-in systems' specs take besides.
 profile_options = options("profile", *(d.name for d, _ in declared_options().values() if d.spec))
-
-
-#: The keyword a :class:`ProfileCommand`'s callback receives the tooth systems' own options as.
-SYSTEM_OPTIONS = "system_options"
-
-#: Where a context holds the options of the registered system its --profile names.
-_REGISTERED_PARAMS = "gearsvg.registered_params"
-
-
-def profile_named(args: list[str]) -> str | None:
-    """The value of ``--profile`` among a command's arguments, before any parsing (the last
-    one given, as click takes it)."""
-    found = None
-    for i, arg in enumerate(args):
-        if arg == "--":
-            break
-        if arg == "--profile" and i + 1 < len(args):
-            found = args[i + 1]
-        elif arg.startswith("--profile="):
-            found = arg.partition("=")[2]
-    return found
-
-
-class ProfileCommand(click.Command):
-    """A command that takes --profile.  Its callback receives the tooth systems' own options
-    (each spec's, :class:`OptionDecl` with ``spec``) as one mapping, ``system_options``, by
-    their keywords; the drawing's (``plates``) and every other option by their own keywords.
-
-    The built-in systems' options are the command's; a system registered through the entry
-    points (gearsvg.profiles.registry) is loaded only when --profile names it, and its own
-    options are then added to the command for that run (so ``--help`` lists them with it).
-    """
-
-    def registered_params(self, ctx: click.Context) -> list[click.Parameter]:
-        """The own options of the registered system this run's --profile names (none for a
-        built-in one)."""
-        params: list[click.Parameter] = ctx.meta.get(_REGISTERED_PARAMS, [])
-        return params
-
-    def add_system(self, ctx: click.Context, profile: object) -> None:
-        """Add, for this context, the own options of the registered system ``profile`` names
-        (nothing for a built-in one, or an unknown name: --profile refuses that)."""
-        if not isinstance(profile, str) or profile in PROFILES:
-            return
-        from gearsvg.profiles.registry import names
-
-        if profile not in names():
-            return
-        have = {p.name for p in self.params}
-        ctx.meta[_REGISTERED_PARAMS] = [
-            _opt(d).param() for d in get(profile).options if d.keyword not in have
-        ]
-
-    def get_params(self, ctx: click.Context) -> list[click.Parameter]:
-        params = [*self.params, *self.registered_params(ctx)]
-        help_option = self.get_help_option(ctx)
-        return [*params, help_option] if help_option is not None else params
-
-    def parse_args(self, ctx: click.Context, args: list[str]) -> list[str]:
-        self.add_system(ctx, profile_named(args))
-        return super().parse_args(ctx, args)
-
-    def system_keywords(self, ctx: click.Context) -> frozenset[str]:
-        """The keywords that reach the callback in ``system_options``."""
-        built_in = {d.keyword for d, _ in declared_options().values() if d.spec}
-        return frozenset(built_in | {p.name for p in self.registered_params(ctx) if p.name})
-
-    def callback_keywords(self, ctx: click.Context, params: dict[str, Any]) -> dict[str, Any]:
-        """The callback's keywords from the parsed ``params``: the systems' own options as
-        one mapping."""
-        own = self.system_keywords(ctx)
-        rest = {k: v for k, v in params.items() if k not in own}
-        return {**rest, SYSTEM_OPTIONS: {k: v for k, v in params.items() if k in own}}
-
-    def invoke(self, ctx: click.Context) -> Any:
-        if self.callback is None:
-            return None
-        return ctx.invoke(self.callback, **self.callback_keywords(ctx, ctx.params))
 
 
 #: Kerf and marks: shared by every drawing command.

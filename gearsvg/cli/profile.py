@@ -1,4 +1,5 @@
-"""``--profile``: which tooth system a command draws, the checks that go with it, and its spec.
+"""``--profile``: which tooth system a command draws, the checks that go with it, and its spec
+(or an involute or a system's pair); and :class:`ProfileCommand`, the commands that take it.
 
 The tooth systems are gearsvg.profiles.registry's: their names, their own options and which of
 the involute's tooth options they take.  The involute keeps every option; a system designed
@@ -14,8 +15,11 @@ from typing import TYPE_CHECKING, Any
 import click
 
 from gearsvg.cli.jobs import library
+from gearsvg.cli.options import system_option
+from gearsvg.profiles.registry import PROFILES, declared_options, get
 
 if TYPE_CHECKING:
+    from gearsvg.assembly.mesh import PairSpec
     from gearsvg.parts.hub import HubSpec
     from gearsvg.parts.spec import GearSpec
     from gearsvg.profiles.system import ToothSystem
@@ -72,8 +76,6 @@ def involute_options(
 
 def system_named(profile: str) -> ToothSystem:
     """The tooth system ``--profile`` names (gearsvg.profiles.registry.get)."""
-    from gearsvg.profiles.registry import get
-
     try:
         return get(profile)
     except ValueError as e:
@@ -84,8 +86,6 @@ def take_profile(profile: str, own: Mapping[str, Any], tooth: Mapping[str, Any])
     """The tooth system ``--profile`` names; refuse the options given that do not apply to it:
     the other systems' own (``own``: the systems' options the command takes, by keyword) and
     the involute's tooth options it does not take (``tooth``: those the command takes)."""
-    from gearsvg.profiles.registry import declared_options
-
     system = system_named(profile)
     mine = {d.keyword for d in system.options}
     for decl, systems in declared_options().values():
@@ -207,13 +207,185 @@ def build_spec(
 
 def mate_systems() -> str:
     """The built-in systems designed for their mate, as messages name them: "cycloidal or lantern"."""
-    from gearsvg.profiles.registry import PROFILES, get
-
     return " or ".join(n for n in PROFILES if get(n).needs_mate)
 
 
 def the_involute(system: ToothSystem) -> bool:
     """Whether ``system`` is the involute, whose pairs, racks and reports are its own."""
-    from gearsvg.profiles.registry import PROFILES, get
-
     return system is get(PROFILES[0])
+
+
+def build_pair(
+    *,
+    profile: str,
+    own: Mapping[str, Any],
+    tooth: Mapping[str, Any],
+    module_mm: float,
+    teeth: int,
+    mate: int,
+    internal: bool,
+    mate_shift: float | str,
+    center_distance_mm: float | None,
+    backlash_mm: float | None,
+    backlash_by: str,
+    bore_mm: float | None,
+    mate_bore_mm: float | None,
+    outer_diameter_mm: float | None,
+    tolerance_mm: float | None = None,
+    curves: str = "cubic",
+) -> PairSpec:
+    """An involute pair (gearsvg.assembly.pair.build_pair): the pinion of ``teeth`` and its
+    ``tooth`` options, and its mate of ``mate`` teeth, a ring where ``internal``.
+
+    With --center-distance, the shifts are solved for (gearsvg.assembly.mesh.shifts_for_distance).
+    """
+    from gearsvg.assembly.pair import build_pair as pair_of
+
+    if internal and mate_bore_mm is not None:
+        raise click.UsageError(
+            "--mate-bore applies to an external mate; a ring's size is set by --outer-diameter"
+        )
+    if not internal and outer_diameter_mm is not None:
+        raise click.UsageError("--outer-diameter applies to a ring mate (--internal)")
+    if center_distance_mm is not None and (tooth["shift"] != 0.0 or mate_shift != 0.0):
+        raise click.UsageError("--center-distance chooses the shifts: give neither --shift nor --mate-shift")
+    pinion = build_spec(
+        profile=profile,
+        own=own,
+        tooth=tooth,
+        module_mm=module_mm,
+        teeth=teeth,
+        tolerance_mm=tolerance_mm,
+        curves=curves,
+        bore_mm=bore_mm,
+    )
+    pair: PairSpec = library(
+        lambda: pair_of(
+            pinion,
+            mate,
+            internal=internal,
+            backlash_mm=backlash_mm,
+            backlash_by=backlash_by,
+            mate_shift=mate_shift,
+            center_distance_mm=center_distance_mm,
+            mate_bore_mm=mate_bore_mm,
+            outer_diameter_mm=outer_diameter_mm,
+        ),
+        usage=True,
+    )
+    return pair
+
+
+def build_system_pair(
+    system: ToothSystem,
+    *,
+    own: Mapping[str, Any],
+    tooth: Mapping[str, Any],
+    module_mm: float,
+    teeth: int,
+    mate: int,
+    backlash_mm: float | None,
+    tolerance_mm: float | None,
+    curves: str,
+    bore_mm: float | None,
+    mate_bore_mm: float | None,
+) -> PairSpec:
+    """A pair of a system designed for its mate, from the pair options:
+    gearsvg.assembly.pair.build_profile_pair."""
+    from gearsvg.assembly.pair import build_profile_pair
+
+    options = own_options(system, own, tooth)
+    pair: PairSpec = library(
+        lambda: build_profile_pair(
+            system.name,
+            module_mm,
+            teeth,
+            mate,
+            backlash_mm=backlash_mm,
+            **options,
+            tolerance_mm=tolerance_mm,
+            curves=curves,
+            bore_mm=bore_mm,
+            mate_bore_mm=mate_bore_mm,
+        ),
+        usage=True,
+    )
+    return pair
+
+
+#: The keyword a :class:`ProfileCommand`'s callback receives the tooth systems' own options as.
+SYSTEM_OPTIONS = "system_options"
+
+#: Where a context holds the options of the registered system its --profile names.
+_REGISTERED_PARAMS = "gearsvg.registered_params"
+
+
+def profile_named(args: list[str]) -> str | None:
+    """The value of ``--profile`` among a command's arguments, before any parsing (the last
+    one given, as click takes it)."""
+    found = None
+    for i, arg in enumerate(args):
+        if arg == "--":
+            break
+        if arg == "--profile" and i + 1 < len(args):
+            found = args[i + 1]
+        elif arg.startswith("--profile="):
+            found = arg.partition("=")[2]
+    return found
+
+
+class ProfileCommand(click.Command):
+    """A command that takes --profile.  Its callback receives the tooth systems' own options
+    (each spec's, :class:`OptionDecl` with ``spec``) as one mapping, ``system_options``, by
+    their keywords; the drawing's (``plates``) and every other option by their own keywords.
+
+    The built-in systems' options are the command's; a system registered through the entry
+    points (gearsvg.profiles.registry) is loaded only when --profile names it, and its own
+    options are then added to the command for that run (so ``--help`` lists them with it).
+    """
+
+    def registered_params(self, ctx: click.Context) -> list[click.Parameter]:
+        """The own options of the registered system this run's --profile names (none for a
+        built-in one)."""
+        params: list[click.Parameter] = ctx.meta.get(_REGISTERED_PARAMS, [])
+        return params
+
+    def add_system(self, ctx: click.Context, profile: object) -> None:
+        """Add, for this context, the own options of the registered system ``profile`` names
+        (nothing for a built-in one, or an unknown name: --profile refuses that)."""
+        if not isinstance(profile, str) or profile in PROFILES:
+            return
+        from gearsvg.profiles.registry import names
+
+        if profile not in names():
+            return
+        have = {p.name for p in self.params}
+        ctx.meta[_REGISTERED_PARAMS] = [
+            system_option(d).param() for d in get(profile).options if d.keyword not in have
+        ]
+
+    def get_params(self, ctx: click.Context) -> list[click.Parameter]:
+        params = [*self.params, *self.registered_params(ctx)]
+        help_option = self.get_help_option(ctx)
+        return [*params, help_option] if help_option is not None else params
+
+    def parse_args(self, ctx: click.Context, args: list[str]) -> list[str]:
+        self.add_system(ctx, profile_named(args))
+        return super().parse_args(ctx, args)
+
+    def system_keywords(self, ctx: click.Context) -> frozenset[str]:
+        """The keywords that reach the callback in ``system_options``."""
+        built_in = {d.keyword for d, _ in declared_options().values() if d.spec}
+        return frozenset(built_in | {p.name for p in self.registered_params(ctx) if p.name})
+
+    def callback_keywords(self, ctx: click.Context, params: dict[str, Any]) -> dict[str, Any]:
+        """The callback's keywords from the parsed ``params``: the systems' own options as
+        one mapping."""
+        own = self.system_keywords(ctx)
+        rest = {k: v for k, v in params.items() if k not in own}
+        return {**rest, SYSTEM_OPTIONS: {k: v for k, v in params.items() if k in own}}
+
+    def invoke(self, ctx: click.Context) -> Any:
+        if self.callback is None:
+            return None
+        return ctx.invoke(self.callback, **self.callback_keywords(ctx, ctx.params))

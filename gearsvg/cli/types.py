@@ -255,6 +255,6 @@ class Opt:
 
     def param(self) -> click.Option:
         """The click option itself, for a command that adds it as it parses (a registered tooth
-        system's own option: gearsvg.cli.options.ProfileCommand)."""
+        system's own option: gearsvg.cli.profile.ProfileCommand)."""
         decls, attrs = self._click_options()
         return GearsvgOption(decls, **attrs)
