@@ -11,11 +11,10 @@ imports only click and the base modules.
 
 from __future__ import annotations
 
-import functools
 from collections.abc import Callable
-from typing import Any, TypeVar, cast
+from typing import Any, TypeVar
 
-from gearsvg.cli.types import Opt, resolve_module
+from gearsvg.cli.types import Opt
 from gearsvg.limits import (
     DEFAULT_BACKLASH_PER_MODULE,
     ISO53_ADDENDUM,
@@ -55,7 +54,7 @@ def _profile_help() -> str:
     return f"{', '.join(summaries[:-1])} or {summaries[-1]}"
 
 
-def _opt(decl: OptionDecl) -> Opt:
+def system_option(decl: OptionDecl) -> Opt:
     """A tooth system's option (plain data) as the command line declares it."""
     return Opt(
         decl.name,
@@ -442,7 +441,7 @@ OPTIONS: dict[str, Opt] = {
             show_default=True,
             help=f"Tooth system: {_profile_help()}.",
         ),
-        *(_opt(decl) for decl, _ in declared_options().values()),
+        *(system_option(decl) for decl, _ in declared_options().values()),
     )
 }
 
@@ -464,20 +463,16 @@ def options(*names: str) -> Callable[[F], F]:
 
 
 def size_options(*first: Callable[[F], F]) -> Callable[[F], F]:
-    """Module (or an inch pitch), pressure angle, fit and units: shared by every command.
+    """Module (or an inch pitch), pressure angle, fit and units: shared by every command, which
+    resolves the module from them (gearsvg.cli.types.resolve_module) before any other check.
 
     ``first`` are the command's required options, shown right after ``-m`` so that what a
     newcomer must give comes first in ``--help``.
     """
 
     def apply(f: F) -> F:
-        @functools.wraps(f)
-        def resolved(**kw: Any) -> Any:
-            kw["module_mm"] = resolve_module(kw)
-            return f(**kw)
-
         return _apply(
-            cast(F, resolved),
+            f,
             [
                 option("module"),
                 *first,

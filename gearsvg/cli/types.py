@@ -57,9 +57,12 @@ class Bounded(click.ParamType):  # type: ignore[type-arg]
         return int(x) if self.integer else x
 
 
-def resolve_module(kw: dict[str, Any]) -> float:
-    """The module from exactly one of --module, --diametral-pitch and --circular-pitch."""
-    m, dp, cp = kw.pop("module_mm"), kw.pop("diametral_pitch"), kw.pop("circular_pitch")
+def resolve_module(
+    *, module_mm: float | None, diametral_pitch: float | None, circular_pitch: float | None, units: str
+) -> float:
+    """The module from exactly one of --module, --diametral-pitch and --circular-pitch (a
+    circular pitch in ``units``)."""
+    m, dp, cp = module_mm, diametral_pitch, circular_pitch
     given = [
         name
         for name, v in (("--module", m), ("--diametral-pitch", dp), ("--circular-pitch", cp))
@@ -74,10 +77,11 @@ def resolve_module(kw: dict[str, Any]) -> float:
         m, what = MM_PER_INCH / dp, f"--diametral-pitch {fmt_mm(dp)}"
     elif cp is not None:
         m, what = (
-            cp * (MM_PER_INCH if kw.get("units") == "in" else 1.0) / math.pi,
+            cp * (MM_PER_INCH if units == "in" else 1.0) / math.pi,
             f"--circular-pitch {fmt_mm(cp)}",
         )
     else:
+        assert m is not None
         return float(m)
     lim = LIMITS["module"]
     if not lim.contains(m):
@@ -239,6 +243,12 @@ class Opt(NamedTuple):
     def decorator(self) -> Callable[[F], F]:
         """The click decorator: the command gets a :class:`DeclaredOption`, built when read."""
         return click.option(cls=DeclaredOption, declared=self)
+
+    def param(self) -> click.Option:
+        """The click option itself, for a command that adds it as it parses (a registered tooth
+        system's own option: gearsvg.cli.profile.ProfileCommand)."""
+        decls, kw = self._click_options()
+        return GearsvgOption(decls, **kw)
 
     def _click_options(self) -> tuple[list[str], dict[str, Any]]:
         """The declarations and keywords of its click option (a :class:`GearsvgOption`)."""
