@@ -70,14 +70,14 @@ def test_an_unknown_attribute_is_still_an_attribute_error() -> None:
 
 
 #: Parses one ``gear`` command line, as a run does, and prints how many options of ``gear`` and
-#: of the module's other commands were built.
+#: of the module's other commands (pair, planetary) were built.
 PARSE_GEAR = """\
 from gearsvg.cli import draw
 ctx = draw.gear.make_context("gear", ["-m", "3", "-z", "17", "-o", "g.svg"])
 assert ctx.params["teeth"] == 17
 def built(command):
     return sum("_declared" not in vars(p) for p in command.params)
-print(built(draw.gear), len(draw.gear.params), built(draw.pair) + built(draw.rack) + built(draw.planetary))
+print(built(draw.gear), len(draw.gear.params), built(draw.pair) + built(draw.planetary))
 """
 
 
