@@ -100,8 +100,9 @@ LIMITS: dict[str, Limit] = {
     "stroke-width": Limit(0.0, 10.0, "mm", low_open=True),
     # Laser kerf: 0 (none) to 5 mm, more than any beam cuts.
     "kerf": Limit(0.0, 5.0, "mm"),
-    # Beyond ±1.5 the teeth of any count are pointed or have no involute left.
-    "shift": Limit(-1.5, 1.5, "× module"),
+    # Beyond ±1.5 the teeth of any count are pointed or have no involute left.  A coefficient
+    # x (the rack moved x·m), so no unit.
+    "shift": Limit(-1.5, 1.5),
     # ISO 53 uses 0.38; 0 is a sharp rack tip, 0.6 already fills most racks' tips.
     "rack-tip-radius": Limit(0.0, 0.6, "× module"),
     # A rack of 1 to 10000 teeth; its base strip up to 1 m.

@@ -10,6 +10,7 @@ import sys
 from pathlib import Path
 
 import pytest
+from click.testing import CliRunner
 
 from gearsvg import __version__
 from gearsvg.cli import cli
@@ -509,3 +510,17 @@ def test_the_same_options_where_they_do_something(tmp_path: Path, args: list[str
     code, _, err, _ = run(args[0], "-m", "2", *args[1:], cwd=tmp_path)
     assert code == 0, err
     assert len(list(tmp_path.iterdir())) == 1
+
+
+@pytest.mark.parametrize(
+    "teeth",
+    [["-z", "20"], ["--teeth", "20"]],
+    ids=["short", "long"],
+)
+def test_rack_takes_its_tooth_count_as_every_command_does(teeth: list[str]) -> None:
+    """-z/--teeth, as gear, pair, info and accuracy take it; the two give the same bytes."""
+    runner = CliRunner()
+    result = runner.invoke(cli, ["rack", "-m", "2", *teeth, "-o", "-"])
+    assert result.exit_code == 0, result.output
+    long = runner.invoke(cli, ["rack", "-m", "2", "--teeth", "20", "-o", "-"])
+    assert result.stdout_bytes == long.stdout_bytes

@@ -43,3 +43,14 @@ def test_every_option_with_a_range_has_its_limit() -> None:
     for opt in OPTIONS.values() if isinstance(OPTIONS, dict) else OPTIONS:
         if opt.limit is not None:
             assert opt.limit in LIMITS, opt.name
+
+
+def test_a_shift_is_a_coefficient_without_a_unit() -> None:
+    from click.testing import CliRunner
+
+    from gearsvg.cli import cli
+
+    result = CliRunner().invoke(cli, ["info", "-m", "2", "-z", "20", "--shift", "1.6"])
+    assert result.exit_code == 2
+    assert "1.6 is out of range (allowed: -1.5 to 1.5)" in result.output
+    assert "module" not in result.output

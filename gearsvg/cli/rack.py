@@ -29,7 +29,6 @@ Examples:
     option(
         "teeth",
         dest="rack_teeth",
-        short=None,
         limit="rack-teeth",
         required=False,
         help="Number of teeth; or give --length.",
