@@ -197,6 +197,16 @@ INVALID = [
         id="unknown-key",
     ),
     pytest.param(
+        '[[gear]]\noutput = "a.svg"\nm = 2\nteeth = 12\n',
+        ["gear[1]: unknown key 'm' (did you mean 'module'?)"],
+        id="short-option-letter",
+    ),
+    pytest.param(
+        '[[gear]]\noutput = "a.svg"\nmodule = 1\nteeth = 40\nmate = 8\nprofile = "lantern"\nplates = 3\n',
+        ["gear[1]: key 'plates': 3 is not one of '1', '2'."],
+        id="count-choice-out-of-range",
+    ),
+    pytest.param(
         '[[gear]]\nname = "p"\noutput = "a.svg"\nmodule = 2\nteeth = "12"\n',
         ["gear 'p': key 'teeth': expected a number, not a string '12'"],
         id="string-for-number",
@@ -548,3 +558,13 @@ def test_an_entry_refused_as_it_is_drawn_keeps_the_advice_its_command_can_follow
     assert code == 1
     assert "pair 'loose': the gears do not mesh" in err
     assert "; lower backlash or shift or mate-shift" in err, err
+
+
+def test_a_count_among_a_few_is_a_toml_number(tmp_path: Path) -> None:
+    """plates = 2, as the command line's --plates 2: the same bytes."""
+    keys = 'module = 1\nteeth = 40\nmate = 8\nprofile = "lantern"\nplates = 2\n'
+    write_toml(tmp_path, f'[[gear]]\noutput = "b.svg"\n{keys}')
+    code, _, err, _ = run("batch", "parts.toml", cwd=tmp_path)
+    assert code == 0, err
+    args = ("gear", "-m", "1", "-z", "40", "--mate", "8", "--profile", "lantern", "--plates", "2")
+    assert (tmp_path / "b.svg").read_bytes() == cli_bytes(*args)

@@ -20,7 +20,8 @@ An entry's keys are its command's long option names without the dashes (``pressu
 ``hole-diameter``), so every option of ``gear``, ``pair``, ``planetary`` and ``rack`` works
 here, with the same ranges and messages: each value goes through the option's own click type.
 A flag is ``true`` or ``false``; a number is a TOML number; the rest (``auto``, ``3x1.4``,
-colours, choices) are strings.
+colours, choices) are strings, but a choice of counts (``plates = 2``) may be a number too.  An
+unknown key is answered with the nearest one (``m``: did you mean ``module``?).
 
 Everything is checked before anything is written: the file's size and entry count, unknown
 tables and keys, wrong types, values out of range, missing keys, outputs written twice (as the
@@ -224,6 +225,8 @@ def _expected(param: click.Parameter) -> tuple[tuple[type, ...], str]:
         types = tuple(declared)
     elif isinstance(param.type, (click.types.IntParamType, click.types.FloatParamType)):
         types = (int, float)
+    elif isinstance(param.type, click.Choice) and all(str(c).isdigit() for c in param.type.choices):
+        types = (str, int)  # a count among a few, such as plates = 2
     elif isinstance(param.type, (click.Choice, click.types.StringParamType, click.Path)):
         types = (str,)
     else:
@@ -254,9 +257,17 @@ def _convert(param: click.Parameter, value: Any, ctx: click.Context) -> Any:
         raise click.UsageError(e.message) from None
 
 
-def _hint(key: str, choices: Any) -> str:
-    close = difflib.get_close_matches(key.replace("_", "-"), list(choices), n=1)
+def _hint(key: str, choices: Any, shorts: Mapping[str, str] | None = None) -> str:
+    """ " (did you mean 'module'?)": the key a short option's letter stands for (``shorts``:
+    letter to key), else the nearest of ``choices``."""
+    close = [shorts[key]] if shorts and key in shorts else []
+    close = close or difflib.get_close_matches(key.replace("_", "-"), list(choices), n=1)
     return f" (did you mean {close[0]!r}?)" if close else ""
+
+
+def _short_keys(keys: Mapping[str, click.Parameter]) -> dict[str, str]:
+    """Each short option's letter ("m" for -m), to the key of its option ("module")."""
+    return {o[1:]: key for key, param in keys.items() for o in param.opts if len(o) == 2}
 
 
 def _key_of(err: click.UsageError, keys: Mapping[str, click.Parameter]) -> str:
@@ -301,7 +312,8 @@ def _prepare(
             continue
         param = keys.get(key)
         if param is None:
-            errors.append(f"{entry.label}: unknown key {key!r}{_hint(key, [*keys, NAME_KEY])}")
+            hint = _hint(key, [*keys, NAME_KEY], _short_keys(keys))
+            errors.append(f"{entry.label}: unknown key {key!r}{hint}")
             continue
         try:
             params[param.name or key] = _convert(param, value, ctx)
