@@ -185,3 +185,49 @@ def test_no_code_outside_profiles_names_a_concrete_system() -> None:
         if re.search(classes, line) or re.search(names, line)
     ]
     assert found == []
+
+
+@pytest.mark.parametrize(
+    ("ratio", "least", "advice", "text"),
+    [
+        (1.3, 1.2, "", None),
+        (1.2, 1.2, "", None),
+        (1.003, 1.2, "", "contact ratio 1.003 is below 1.2"),
+        (0.734, 1.2, "", "contact ratio 0.734 is below 1.2; under 1 the teeth lose contact between pairs"),
+        (
+            0.884,
+            1.0,
+            "use more pins",
+            "contact ratio 0.884 is below 1; under 1 the teeth lose contact between pairs: use more pins",
+        ),
+    ],
+    ids=["above", "at-the-bound", "below-the-bound", "below-one", "below-one-with-advice"],
+)
+def test_contact_ratio_warning_has_one_wording(
+    ratio: float, least: float, advice: str, text: str | None
+) -> None:
+    from gearsvg.profiles.system import contact_ratio_warning
+
+    w = contact_ratio_warning(ratio, least, advice)
+    assert (None if w is None else str(w)) == text
+    assert w is None or w.cause == "contact-ratio"
+
+
+@pytest.mark.parametrize(
+    "args",
+    [
+        ["pair", "-m", "5", "-z", "6", "--mate", "8", "--rack"],
+        ["planetary", "-m", "1", "--sun", "12", "--ring", "30", "--planets", "3"],
+    ],
+    ids=["rack-pair", "planetary"],
+)
+def test_every_pair_warns_of_a_contact_ratio_under_one_alike(args: list[str], tmp_path: Path) -> None:
+    from click.testing import CliRunner
+
+    from gearsvg.cli import cli
+
+    result = CliRunner().invoke(cli, [*args, "-o", str(tmp_path / "p.svg")])
+    assert result.exit_code == 0, result.output
+    assert re.search(
+        r"contact ratio 0\.\d{3} is below 1\.2; under 1 the teeth lose contact between pairs", result.stderr
+    )

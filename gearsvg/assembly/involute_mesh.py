@@ -43,6 +43,7 @@ from gearsvg.parts.checks import gear_warnings
 from gearsvg.parts.spec import GearSpec, GeometryError
 from gearsvg.profiles.involute import inv
 from gearsvg.profiles.involute_tooth import root_form, tooth_period
+from gearsvg.profiles.system import MIN_CONTACT_RATIO, contact_ratio_warning
 
 __all__ = [
     "BACKLASH_METHODS",
@@ -62,11 +63,6 @@ BACKLASH_METHODS = ("center", "teeth")
 
 #: Slack on the shift limits when solving for a centre distance: float rounding only.
 SHIFT_SLACK = 1e-12
-
-
-#: Contact ratio below which a pair is flagged: under 1.2 a tooth pair hands over with little
-#: margin for errors of cutting and assembly.
-MIN_CONTACT_RATIO = 1.2
 
 
 def inv_inverse(value: float) -> float:
@@ -351,14 +347,9 @@ def mesh_report(
             (("lower", "backlash"), ("lower", "shift"), ("lower", "mate-shift")),
         )
     warn: list[Notice] = []
-    if eps < MIN_CONTACT_RATIO:
-        warn.append(
-            Notice(
-                "contact-ratio",
-                f"contact ratio {eps:.3f} is below {MIN_CONTACT_RATIO}"
-                + ("; under 1 the teeth lose contact between pairs" if eps < 1.0 else ""),
-            )
-        )
+    low = contact_ratio_warning(eps)
+    if low is not None:
+        warn.append(low)
     for name, g in zip(names, (p1, p2), strict=True):
         warn += gear_warnings(g, name)
     tol = OVERLAP_TOLERANCE_PER_MODULE * p1.module_mm

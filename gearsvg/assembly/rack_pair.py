@@ -14,7 +14,6 @@ from typing import NamedTuple
 from gearsvg.assembly.involute_mesh import (
     BACKLASH_METHODS,
     DEFAULT_BACKLASH_PER_MODULE,
-    MIN_CONTACT_RATIO,
 )
 from gearsvg.assembly.meshing import OVERLAP_TOLERANCE_PER_MODULE
 from gearsvg.assembly.placed import Placed, placed_part
@@ -26,6 +25,7 @@ from gearsvg.parts.gear import judged_as_drawn_by_default, toothed_contour
 from gearsvg.parts.rack import ISO53, RackSpec, rack_part, rack_profile
 from gearsvg.parts.spec import GearSpec
 from gearsvg.profiles.involute_tooth import root_form, tooth_period
+from gearsvg.profiles.system import contact_ratio_warning
 
 
 @dataclass(frozen=True)
@@ -138,8 +138,9 @@ def rack_report(pair: RackPairSpec) -> RackReport:
             f"{eps:.3f}); lower the backlash"
         )
     warn: list[Notice] = []
-    if eps < MIN_CONTACT_RATIO:
-        warn.append(Notice("contact-ratio", f"contact ratio {eps:.3f} is below {MIN_CONTACT_RATIO}"))
+    low = contact_ratio_warning(eps)
+    if low is not None:
+        warn.append(low)
     warn += gear_warnings(p, "pinion")
     sweep = _rack_overlap(pair)
     collides = sweep > OVERLAP_TOLERANCE_PER_MODULE * m

@@ -39,6 +39,7 @@ from gearsvg.profiles.epicycloid import (
 )
 from gearsvg.profiles.involute_tooth import CURVE_TOLERANCE_MM
 from gearsvg.profiles.period import CurvePiece, Diameters, Period
+from gearsvg.profiles.system import contact_ratio_warning
 
 __all__ = [
     "DEFAULT_BACKLASH",
@@ -419,16 +420,8 @@ def meshing_pin_centres(spec: LanternSpec, wheel_turn: float = 0.0) -> tuple[Vec
 def lantern_warnings(spec: LanternSpec) -> tuple[Notice, ...]:
     """What would make the pair run badly, one line each: a contact ratio below 1 (a pin leaves
     its tooth before the next pin meets the next tooth, and the drive jerks)."""
-    cr = spec.contact_ratio
-    if cr < 1.0:
-        return (
-            Notice(
-                "contact-ratio",
-                f"contact ratio {cr:.3f} is below 1: each pin leaves its tooth before the next engages; "
-                "use more wheel teeth, more pins or smaller pins",
-            ),
-        )
-    return ()
+    low = contact_ratio_warning(spec.contact_ratio, 1.0, "use more wheel teeth, more pins or smaller pins")
+    return () if low is None else (low,)
 
 
 def lantern_wheel_period(spec: LanternSpec, offset_mm: float = 0.0) -> Period:

@@ -11,13 +11,15 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any, NamedTuple, Protocol, runtime_checkable
 
+from gearsvg.errors import Notice
+
 if TYPE_CHECKING:
-    from gearsvg.errors import Notice
     from gearsvg.geometry import Contour, Segment
     from gearsvg.profiles.period import CurvePiece
 
 __all__ = [
     "COMMON_LABELS",
+    "MIN_CONTACT_RATIO",
     "TOOTH_OPTIONS",
     "Mesh",
     "OptionDecl",
@@ -25,6 +27,7 @@ __all__ = [
     "ToothSpec",
     "ToothSystem",
     "Value",
+    "contact_ratio_warning",
 ]
 
 #: A dimension: a length or an angle, a count, or a word.
@@ -133,6 +136,22 @@ class ToothSpec(Protocol):
     def root_diameter_mm(self) -> float: ...
     @property
     def circular_pitch_mm(self) -> float: ...
+
+
+#: Contact ratio below which a pair is flagged: under 1.2 a tooth pair hands over with little
+#: margin for errors of cutting and assembly; under 1 the teeth lose contact between pairs.
+MIN_CONTACT_RATIO = 1.2
+
+
+def contact_ratio_warning(ratio: float, least: float = MIN_CONTACT_RATIO, advice: str = "") -> Notice | None:
+    """The one warning of a low contact ratio ε (None where ε ≥ ``least``), every system's: its
+    value, the bound, what happens under 1, and the system's own ``advice``."""
+    if ratio >= least:
+        return None
+    text = f"contact ratio {ratio:.3f} is below {least:g}"
+    if ratio < 1.0:
+        text += "; under 1 the teeth lose contact between pairs"
+    return Notice("contact-ratio", text + (f": {advice}" if advice else ""))
 
 
 class Mesh(NamedTuple):
