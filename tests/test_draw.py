@@ -319,3 +319,15 @@ def test_a_batch_entry_names_the_gear_with_the_pair_s_advice(tmp_path: Path) -> 
         "Error: parts.toml: pair[1]: pinion: teeth come to a point at diameter 27.5613 mm, below the tip "
         "diameter 28.4094 mm; lower center-distance"
     )
+
+
+def test_a_collision_with_no_tooth_form_at_fault_gives_its_fix_first(tmp_path: Path) -> None:
+    """Two equal cycloidal wheels with the standard's backlash clash as they turn: the refusal
+    says to raise the backlash before it offers --allow-collision, and that backlash draws."""
+    out = tmp_path / "p.svg"
+    args = ["pair", "--profile", "cycloidal", "-m", "0.5", "-z", "12", "--mate", "12"]
+    r = run(*args, "-o", str(out))
+    assert r.code == 1 and not out.exists()
+    assert r.err.rstrip().endswith("; raise --backlash, or give --allow-collision to draw them anyway"), r.err
+    r = run(*args, "--backlash", "0.1", "-o", str(out))
+    assert r.code == 0 and out.exists(), r.err

@@ -63,3 +63,23 @@ def test_warnings_go_to_standard_error_as_every_command_gives_them(args: list[st
     assert lines and all(line.startswith("Warning: ") for line in lines), r.err
     assert any(text in line for line in lines), r.err
     assert "arning" not in r.out
+
+
+@pytest.mark.parametrize(
+    ("teeth", "mate", "headings"),
+    [
+        ("12", "12", ["wheel (drives)", "driven wheel"]),
+        ("60", "8", ["wheel (drives)", "pinion"]),
+    ],
+    ids=["equal-counts", "wheel-and-pinion"],
+)
+def test_a_cycloidal_pairs_headings_are_its_gears_kinds(teeth: str, mate: str, headings: list[str]) -> None:
+    """Each gear is headed by what it is: two gears of one count are both wheels."""
+    r = run("info", "--profile", "cycloidal", "-m", "0.5", "-z", teeth, "--mate", mate)
+    assert r.code == 0, r.err
+    blocks = [b.splitlines() for b in r.out.strip().split("\n\n")]
+    assert [b[0] for b in blocks[:2]] == headings
+    for block, heading in zip(blocks, headings, strict=False):
+        role = heading.removesuffix(" (drives)").split()[-1]
+        kind = next(line for line in block if line.startswith("kind"))
+        assert kind.endswith(f"cycloidal {role}"), (heading, kind)

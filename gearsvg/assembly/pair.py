@@ -228,7 +228,8 @@ def collision_refusal(rep: MeshReport, names: tuple[str, str] | None = None) -> 
 
     The one rule for every command that draws gears in mesh (pair, planetary): a collision is
     refused unless allow-collision asks for the drawing anyway.  The message names the
-    collision, and its cause where a warning gives one.
+    collision, and its cause where a warning gives one; with no cause, its fix, more backlash,
+    comes first.
     """
     if rep.collision_mm <= 0.0:
         return None
@@ -238,10 +239,21 @@ def collision_refusal(rep: MeshReport, names: tuple[str, str] | None = None) -> 
         if rep.collides_at_rest_mm > 0.0
         else f"collide by up to {fmt_mm(rep.collision_mm)} mm as they turn"
     )
-    cause = f" ({rep.collision_cause})" if rep.collision_cause is not None else ""
+    head = f"{mesh_prefix(names)}the drawn gears collide: their outlines {where}"
+    if rep.collision_cause is not None:
+        # The cause says what to change (fewer, shifted or other teeth); backlash would not do.
+        return Notice(
+            "collision",
+            f"{head} ({rep.collision_cause}); give ",
+            Opt("allow-collision"),
+            " to draw them anyway",
+        )
+    # No tooth form is at fault: the flanks are too close, and the fix comes first.
     return Notice(
         "collision",
-        f"{mesh_prefix(names)}the drawn gears collide: their outlines {where}{cause}; give ",
+        f"{head}; raise ",
+        Opt("backlash"),
+        ", or give ",
         Opt("allow-collision"),
         " to draw them anyway",
     )

@@ -162,7 +162,11 @@ class CycloidalSystem:
         """The gear with fewer teeth is the pinion (two of the same count are both wheels);
         backlash the standard's, or ``backlash_mm`` shared, jt/2 each; the wheel's addendum
         ``addendum_form``."""
-        names = ("wheel", "pinion") if teeth >= mate_teeth else ("pinion", "wheel")
+        # Named by their roles; two wheels of one count by which of them drives.
+        if teeth == mate_teeth:
+            names = ("wheel", "driven wheel")
+        else:
+            names = ("wheel", "pinion") if teeth > mate_teeth else ("pinion", "wheel")
 
         def gear(z: int, z_mate: int) -> CycloidalSpec:
             role = choose_role(None, z, z_mate)
