@@ -109,6 +109,15 @@ SAME = [
         "svg",
         id="pair-lantern",
     ),
+    pytest.param(
+        'pins = 11\npin-diameter = 5\npin-circle = 60\neccentricity = 1.5\npart = "disc"',
+        [
+            *("cycloidal-drive", "--pins", "11", "--pin-diameter", "5", "--pin-circle", "60"),
+            *("--eccentricity", "1.5", "--part", "disc"),
+        ],
+        "dxf",
+        id="cycloidal-drive-disc",
+    ),
 ]
 
 
@@ -270,7 +279,10 @@ INVALID = [
     ),
     pytest.param(
         '[[gears]]\noutput = "a.svg"\n',
-        ["unknown table 'gears': the tables are gear, pair, planetary, rack (did you mean 'gear'?)"],
+        [
+            "unknown table 'gears': the tables are gear, pair, planetary, rack, cycloidal-drive "
+            "(did you mean 'gear'?)"
+        ],
         id="unknown-kind",
     ),
     pytest.param(
@@ -520,7 +532,10 @@ def test_the_sample_batch_file_writes_the_goldens(tmp_path: Path) -> None:
         assert (tmp_path / name).read_bytes() == (ROOT / "samples" / name).read_bytes(), name
 
 
-NO_ENTRIES = "has no entries: list each drawing as a [[gear]], [[pair]], [[planetary]] or [[rack]] table"
+NO_ENTRIES = (
+    "has no entries: list each drawing as a [[gear]], [[pair]], [[planetary]], [[rack]] or "
+    "[[cycloidal-drive]] table"
+)
 
 
 @pytest.mark.parametrize(
