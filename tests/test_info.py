@@ -83,3 +83,24 @@ def test_a_cycloidal_pairs_headings_are_its_gears_kinds(teeth: str, mate: str, h
         role = heading.removesuffix(" (drives)").split()[-1]
         kind = next(line for line in block if line.startswith("kind"))
         assert kind.endswith(f"cycloidal {role}"), (heading, kind)
+
+
+@pytest.mark.parametrize(
+    ("args", "backlash"),
+    [
+        (["--profile", "cycloidal", "-m", "0.8", "-z", "60", "--mate", "8", "--backlash", "0"], "0 mm"),
+        (["--profile", "cycloidal", "-m", "0.8", "-z", "60", "--mate", "8"], "0.4166 mm"),
+    ],
+    ids=["zero-is-zero", "none-is-the-standards"],
+)
+def test_info_reports_the_backlash_that_pair_draws(args: list[str], backlash: str) -> None:
+    """--backlash 0 is no backlash, as pair draws it (and warns of the collision), not the default."""
+    r = run("info", *args)
+    assert r.code == 0, r.err
+    row = next(line for line in r.out.splitlines() if line.startswith("backlash "))
+    assert row.split(None, 1)[1].strip() == backlash
+
+
+def test_infos_backlash_default_says_what_a_gear_alone_gets() -> None:
+    r = run("info", "--help")
+    assert "0 alone, as gear draws it; with --mate 0.04·m" in " ".join(r.out.split())

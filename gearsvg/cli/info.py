@@ -89,7 +89,7 @@ Examples:
     default=None,
     show_default=False,
     help=BACKLASH_HELP["info"],
-    default_text=BACKLASH_DEFAULT,
+    default_text=f"0 alone, as gear draws it; with --mate {BACKLASH_DEFAULT}, or the tooth system's own",
 )
 @option(
     "mate",
@@ -279,7 +279,7 @@ def _system_info(
             module_mm,
             teeth,
             designed_for,
-            backlash_mm=backlash_mm or None,
+            backlash_mm=backlash_mm,
             bore_mm=bore_mm,
             **options,
         ),
