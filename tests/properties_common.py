@@ -431,7 +431,7 @@ def both_files_and_warnings(argv: list[str], dxf_curves: str = "arcs") -> tuple[
     assume_built(code, err)
     code, _, err, dxf = run(*argv, "--format", "dxf", "--dxf-curves", dxf_curves, "-o", "-")
     # Mesh verdicts are judged on the gears drawn the default way, the same for every format:
-    # what the SVG passed, the DXF passes (issue 14).
+    # what the SVG passed, the DXF passes.
     assert code == 0, f"the SVG was drawn but not the DXF: {err}"
     return svg, dxf, warnings
 

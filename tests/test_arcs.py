@@ -5,7 +5,7 @@ Every written file is read back by third-party readers (svgelements; ezdxf, whos
 reader finds them, is compared with the textbook: the bore, hole and rim circles and a
 ring's tip and root circles.  The radii are chosen to round badly at 5 decimals (7.123448,
 4.123457, a diametral pitch of 32), where a centre solved from the rounded end points of a
-half circle moves by about √(2·r·δ) (issue 12): 5.3 µm for the 7.123448 mm bore.
+half circle moves by about √(2·r·δ): 5.3 µm for the 7.123448 mm bore.
 
 Nothing here reads gearsvg's own numbers, only the files and the formulas.
 """
@@ -27,8 +27,8 @@ from tests.oracle import ExactGear
 
 SVG_NS = "{http://www.w3.org/2000/svg}"
 
-#: Largest distance allowed between an arc's centre, as read back, and the exact centre: the
-#: 0.1 µm of issue 12.  The coordinates' own rounding (5 decimals) moves a point by 0.007 µm.
+#: Largest distance allowed between an arc's centre, as read back, and the exact centre:
+#: 0.1 µm.  The coordinates' own rounding (5 decimals) moves a point by 0.007 µm.
 CENTRE_TOL_MM = 1e-4
 #: Largest error allowed on a radius read back: one coordinate's rounding at 5 decimals.
 RADIUS_TOL_MM = 0.5e-5
@@ -81,9 +81,9 @@ def _holes(d: float, circle: float, n: int) -> tuple[Circle, ...]:
 HOLES = ("--holes", "3", "--hole-diameter", "4.123457", "--hole-circle", "40.000013")
 
 CASES = {
-    # Issue 12: the spline DXF's bore halves centred at (0, ±0.0053).
+    # The spline DXF's bore halves centred at (0, ±0.0053).
     "bore-7.123448": Case(("gear", "-m", "2", "-z", "30", "--bore", "7.123448"), (Circle(0, 0, 3.561724),)),
-    # Issue 12: ±11.7 µm on the rim; its tip and root arcs too.
+    # Before: ±11.7 µm on the rim; its tip and root arcs too.
     "ring-dp32-z61": Case(
         ("gear", "--diametral-pitch", "32", "-z", "61", "--internal"),
         (Circle(0, 0, _RIM32),),

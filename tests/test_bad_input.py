@@ -304,7 +304,7 @@ GEAR_ENTRY = '[[gear]]\nmodule = 2\nteeth = 20\noutput = "out.svg"\n'
 BATCH = ["batch", "parts.toml"]
 
 CASES += [
-    # Batch files (issue 7): every problem is found before anything is written.
+    # Batch files: every problem is found before anything is written.
     Case("batch-malformed", BATCH, 2, ["parts.toml", "not valid TOML", "line 1"],
          setup=toml("[[gear]\nmodule = 2\n")),
     Case("batch-unknown-key", BATCH, 2, ["gear\\[1\\]", "unknown key 'colour'"],
@@ -324,7 +324,7 @@ CASES += [
     Case("batch-over-16-mib", BATCH, 2, ["larger than the 16 MiB"], setup=toml("[[gear]]\n" * 2 * 10**6),
          quick=True),
     Case("batch-missing-file", ["batch", "missing.toml"], 2, ["missing.toml", "cannot read", "No such file"]),
-    # Issue 14, class 10: an empty batch, and options that would do nothing.
+    # An empty batch, and options that would do nothing.
     Case("batch-empty", BATCH, 2, ["parts.toml", "has no entries"], setup=toml("")),
     Case("batch-format-key", BATCH, 2, ["gear\\[1\\]", "format dxf would write DXF", "drop format$"],
          setup=toml(GEAR_ENTRY + 'format = "dxf"\n')),

@@ -319,7 +319,7 @@ INVALID = [
         ["gear[1]: margin is the margin on a sheet: give sheet too"],
         id="margin-without-sheet",
     ),
-    # Issue 14: a command's message names the entry's keys as the file writes them.
+    # A command's message names the entry's keys as the file writes them.
     pytest.param(
         '[[gear]]\noutput = "a.svg"\nmodule = 2\nteeth = 12\nformat = "dxf"\n',
         ["gear[1]: format dxf would write DXF into 'a.svg': give output a .dxf name, or drop format"],

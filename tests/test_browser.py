@@ -1,4 +1,4 @@
-"""The animated preview, played in a real browser (issue 3).
+"""The animated preview, played in a real browser.
 
 Headless Chromium is driven over the DevTools protocol on a pipe.  The client uses only the
 standard library; numpy (which shapely brings in) does the pixel arithmetic.  Each animated

@@ -370,7 +370,7 @@ def test_console_script_is_installed(tmp_path: Path) -> None:
     assert json.loads(r.stdout)["pitch_diameter_mm"] == 20.0
 
 
-# ------------------------------------------------------------------ single gears warn (issue 14.9)
+# ------------------------------------------------------------------ single gears warn
 
 SINGLE_WARNINGS = [
     pytest.param(["-m", "1", "-z", "3"], "above its pitch circle", id="involute-above-pitch"),
@@ -409,7 +409,7 @@ def test_info_json_lists_the_warnings() -> None:
     assert any("tip land is 0.0306 mm" in w for w in doc["warnings"])
 
 
-# Issue 14, class 10: an option that would do nothing is a usage error (exit 2), naming it,
+# An option that would do nothing is a usage error (exit 2), naming it,
 # and nothing is written; the counter-cases use the same options where they do something.
 DOES_NOTHING = [
     pytest.param(

@@ -1,4 +1,4 @@
-"""A written file is always cuttable (issue 14.1): no two cut paths cross or touch.
+"""A written file is always cuttable: no two cut paths cross or touch.
 
 Every file is read back as a reader reads it (tests/readback.py: svgelements, flattened finely)
 and its cut paths are checked pairwise with shapely: they must not intersect, and must lie

@@ -97,7 +97,7 @@ COLLISIONS = [
 
 @pytest.mark.parametrize(("args", "text"), COLLISIONS)
 def test_a_collision_is_refused_and_named(args: list[str], text: str, tmp_path: Path) -> None:
-    """Issue 14.3: one rule.  Gears whose drawn outlines collide, at rest or as they turn, are
+    """One rule.  Gears whose drawn outlines collide, at rest or as they turn, are
     refused (exit 1, nothing written), with the collision named, not a contact ratio or an
     undercut; --allow-collision writes them anyway, with the warnings."""
     out = tmp_path / "p.svg"
@@ -240,7 +240,7 @@ def test_pair_in_a_real_process(tmp_path: Path) -> None:
     assert (tmp_path / "p.dxf").read_bytes().count(b"LWPOLYLINE") == 2
 
 
-# Issue 14, class 8: a geometry error names the gear of an assembly, and advises only options
+# A geometry error names the gear of an assembly, and advises only options
 # that the command has (pair has no --addendum; its mate's shift is --mate-shift, and with
 # --center-distance both shifts are the distance's).
 ADVICE = [

@@ -410,7 +410,7 @@ def test_kerf_wider_than_a_hole_is_refused() -> None:
 
 
 # --------------------------------------------------------------------------- one refusal per concern
-# Issue 16's four concerns, each from its one function (profiles.disc.loop_refusal,
+# The drive's four concerns, each from its one function (profiles.disc.loop_refusal,
 # offset_refusal, pin_spacing_refusal; parts.drive.output_hole_refusal): three refused cases
 # or more, each message carrying the limit in numbers, and a case just inside the limit.
 

@@ -1,4 +1,4 @@
-"""A cycloidal drive's written files: cuttable (issue 14.1), and the disc within its tolerance.
+"""A cycloidal drive's written files: cuttable, and the disc within its tolerance.
 
 Every file is read back as a reader reads it (tests/readback.py: svgelements, ezdxf).  Cut
 paths are checked pairwise with shapely, as tests/test_cuttable.py does: no two may cross or

@@ -1,4 +1,4 @@
-"""gearsvg.parts.gear: a gear as a part, and its marks' label on solid material (issue 14.12)."""
+"""gearsvg.parts.gear: a gear as a part, and its marks' label on solid material."""
 
 from __future__ import annotations
 

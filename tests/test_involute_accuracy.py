@@ -49,7 +49,7 @@ def test_ring_report_starts_at_the_tip_corner() -> None:
     assert rep.max_mm <= 0.03e-3 * 5
 
 
-# ------------------------------------------------------------------------- issue 6
+# ------------------------------------------------------------------------- to a tolerance
 
 
 def test_report_per_kind_for_dxf_arcs() -> None:

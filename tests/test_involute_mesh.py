@@ -15,7 +15,7 @@ from gearsvg.parts.spec import GearSpec, GeometryError
 from tests.meshcheck import as_gear, free_play
 from tests.oracle import inv, working_center_distance
 
-#: The rotation test's bounds (issue 3): backlash within ±2% of the asked, varying by < 1 µm.
+#: The rotation test's bounds: backlash within ±2% of the asked, varying by < 1 µm.
 BACKLASH_RTOL = 0.02
 SPREAD_MM = 1e-3
 
@@ -218,7 +218,7 @@ def test_planetary_meshes_at_every_planet(zs: int, zr: int, n: int) -> None:
         assert all(x == pytest.approx(jt, rel=BACKLASH_RTOL) for x in b.backlash)
 
 
-# ------------------------------------------------------- centre distances out of reach (issue 14.7)
+# ------------------------------------------------------- centre distances out of reach
 
 
 def _least_shift(z: int) -> float:

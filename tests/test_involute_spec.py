@@ -55,7 +55,7 @@ def test_shifted_thickness_and_radii(z: int, x: float) -> None:
     [pytest.param(20, 0.5, id="z20"), pytest.param(12, 0.4, id="z12"), pytest.param(40, -0.3, id="z40-neg")],
 )
 def test_shifted_thickness_within_0_01_um_at_a_tolerance(z: int, x: float) -> None:
-    """Issue 5 asks for the thickness within 0.01 µm: --tolerance 0.004 µm gets it everywhere."""
+    """The thickness within 0.01 µm: --tolerance 0.004 µm gets it everywhere."""
     m, t = 1.0, 4e-6
     spec = GearSpec(module_mm=m, teeth=z, shift=x, tolerance_mm=t)
     pieces = pieces_of(toothed_contour(spec))

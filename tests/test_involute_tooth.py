@@ -16,12 +16,12 @@ from gearsvg.parts.spec import GearSpec
 from gearsvg.profiles.involute_tooth import tooth_period
 from tests.oracle import ExactGear, Piece, angle_between_deg, joints, pieces_of, radius_crossing
 
-#: Required accuracy (issue 2), per mm of module, over the grid.
+#: Required accuracy, per mm of module, over the grid.
 MINIMAX_UM_PER_MM = 0.03
 HIGUCHI_UM_PER_MM = 0.1
 #: Samples per cubic: the error has at most three humps per cubic, each much wider than 1/200.
 SAMPLES = 200
-#: Joints other than the tip corners must be tangent within this (issue 2).
+#: Joints other than the tip corners must be tangent within this.
 TANGENT_BREAK_DEG = 0.01
 #: Radii of arcs and end points are built from exact formulas: agreement to float rounding.
 RADIUS_RTOL = 1e-12
@@ -199,7 +199,7 @@ def test_tooth_count(z: int, internal: bool) -> None:
 
 @pytest.mark.parametrize("angle", [10.0, 11.0, 12.0], ids=lambda a: f"z3-{a:g}deg")
 def test_auto_root_refuses_where_the_rack_leaves_no_involute(angle: float) -> None:
-    """Issue 14.4: where the rack cuts away the whole involute, auto must not hand back the
+    """Where the rack cuts away the whole involute, auto must not hand back the
     arc root, which keeps material the rack removes; it refuses and says why."""
     from gearsvg.profiles.involute_tooth import NoInvoluteLeft, root_form
 

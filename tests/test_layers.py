@@ -53,7 +53,7 @@ def test_the_cycle_check_finds_a_cycle() -> None:
     assert cycles(g) == [("pkg.a", "pkg.b", "pkg.a"), ("pkg.b", "pkg.a", "pkg.b")]
 
 
-#: Issue 13: no file of the package or of its tests is longer than this.
+#: No file of the package or of its tests is longer than this.
 MAX_FILE_LINES = 700
 
 

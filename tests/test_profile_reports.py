@@ -1,4 +1,4 @@
-"""info and accuracy for cycloidal and lantern gears (issue 15): the tooth system's dimensions,
+"""info and accuracy for cycloidal and lantern gears: the tooth system's dimensions,
 the mesh, and the drawn curves' deviation from the exact ones."""
 
 from __future__ import annotations

@@ -26,7 +26,7 @@ def fillet_radii(spec: RackSpec) -> set[float]:
 
 @pytest.mark.parametrize("angle", [24.0, 25.0, 28.0], ids=lambda a: f"{a:g}deg")
 def test_steep_racks_shrink_their_fillets_to_fit(angle: float) -> None:
-    """Issue 14.5: rack -m 2 --teeth 10 -a 25 failed; the fillet now shrinks to fit, as a
+    """`rack -m 2 --teeth 10 -a 25` failed; the fillet now shrinks to fit, as a
     gear's cutting rack does (0.318·m at 25°)."""
     spec = RackSpec(2.0, 10, angle)
     want = 2.0 * min(0.38, largest_fillet(angle))
@@ -81,7 +81,7 @@ def test_spaces_that_close_above_the_root_line_are_refused(angle: float) -> None
 def test_the_rack_command_draws_steep_racks_and_takes_a_fillet(
     args: list[str], code: int, text: str, tmp_path
 ) -> None:  # type: ignore[no-untyped-def]
-    """Issue 14.5 through the command: rack -m 2 --teeth 10 -a 25 is drawn; --fillet sets it."""
+    """Through the command: `rack -m 2 --teeth 10 -a 25` is drawn; --fillet sets it."""
     from tests.conftest import run
 
     out = tmp_path / "r.svg"

@@ -169,7 +169,7 @@ def test_every_option_is_documented(command: str, longs: list[str]) -> None:
 
 
 def test_quick_start_works_where_pip_refuses_to_install(tmp_path: Path) -> None:
-    """Issue 12: on a Python marked externally managed (PEP 668), plain `pip install .` stops;
+    """On a Python marked externally managed (PEP 668), plain `pip install .` stops;
     the Quick start's first command, run as written in a fresh copy of the tree, draws the gear."""
     if not (
         SYSTEM_PYTHON.exists() and list(SYSTEM_PYTHON.parent.parent.glob("lib/python3*/EXTERNALLY-MANAGED"))

@@ -1,5 +1,5 @@
 """--tolerance: every drawn flank and generated root within T of the exact curve, with as few
-segments as T allows, in every output mode (issue 6).
+segments as T allows, in every output mode.
 
 The exact curves come from tests/oracle.py (textbook involute, rack envelope derived afresh).
 Drawn curves are sampled from the contour's stored numbers, and from the files as written,
@@ -170,7 +170,7 @@ WRITTEN = [
     pytest.param(1.0, 60, 25.0, True, 0.05, 1e-5, "dxf", "arc", id="int-m1-z60-k0.05-T10nm-dxf-arcs"),
     pytest.param(20.0, 400, 14.5, False, 0.3, 1e-3, "dxf", "arc", id="ext-m20-z400-k0.3-T1um-dxf-arcs"),
     pytest.param(0.3, 8, 20.0, False, 0.0, 1e-6, "dxf", "spline", id="ext-m0.3-z8-T1nm-dxf-spline"),
-    # Issue 14.11's two: 0.110 µm from a 0.1 µm DXF, and 0.0105 µm from a 0.01 µm SVG.
+    # The two found once: 0.110 µm from a 0.1 µm DXF, and 0.0105 µm from a 0.01 µm SVG.
     pytest.param(3.0, 17, 25.0, False, 0.0, 1e-4, "dxf", "arc", id="ext-m3-z17-T100nm-dxf-arcs"),
     pytest.param(3.0, 17, 25.0, False, 0.0, 1e-5, "svg", "cubic", id="ext-m3-z17-T10nm-svg"),
 ]
@@ -180,7 +180,7 @@ WRITTEN = [
 def test_written_flanks_within_tolerance_and_rounding(
     m: float, z: int, a: float, internal: bool, kerf: float, t: float, fmt: str, curves: str
 ) -> None:
-    """The file as read back: within T, rounding included (issue 14.11): the fits aim at T less
+    """The file as read back: within T, rounding included: the fits aim at T less
     the rounding bound of the decimals the tolerance is written with."""
     from click.testing import CliRunner
 
