@@ -73,7 +73,7 @@ def test_a_system_designed_for_its_mate_pairs(name: str) -> None:
     mesh = system.pair(module_mm=1.0, teeth=60, mate_teeth=8)
     assert mesh.center_distance_mm == pytest.approx(34.0)
     assert registry.system_of(mesh.driven) is system
-    assert 0.0 < system.contact_ratio(mesh.driver, mesh.driven) < 3.0
+    assert 0.0 < system.contact_ratio(mesh) < 3.0
 
 
 def test_the_command_line_knows_every_tooth_option() -> None:

@@ -37,13 +37,20 @@ from gearsvg.assembly.meshing import (
 )
 from gearsvg.errors import Notice
 from gearsvg.geometry import Vec
-from gearsvg.limits import DEFAULT_BACKLASH_PER_MODULE, LIMITS
+from gearsvg.limits import DEFAULT_BACKLASH_PER_MODULE
 from gearsvg.numfmt import fmt_mm
 from gearsvg.parts.checks import gear_warnings
-from gearsvg.parts.spec import GearSpec, GeometryError
-from gearsvg.profiles.involute import inv
-from gearsvg.profiles.involute_tooth import root_form, tooth_period
-from gearsvg.profiles.system import MIN_CONTACT_RATIO, contact_ratio_warning
+from gearsvg.parts.spec import BODY_FIELDS, GearSpec
+from gearsvg.profiles import involute_pair
+from gearsvg.profiles.involute_pair import (
+    BACKLASH_METHODS,
+    contact_ratio,
+    design_pair,
+    inv_inverse,
+    line_of_action,
+)
+from gearsvg.profiles.involute_tooth import root_form
+from gearsvg.profiles.system import MIN_CONTACT_RATIO, Mesh, contact_ratio_warning
 
 __all__ = [
     "BACKLASH_METHODS",
@@ -56,32 +63,9 @@ __all__ = [
     "shifts_for_distance",
 ]
 
-BACKLASH_METHODS = ("center", "teeth")
-
 # The article's recommended backlash, as a fraction of the module (DEFAULT_BACKLASH_PER_MODULE),
-# is in gearsvg.limits, with the other defaults, and imported above.
-
-#: Slack on the shift limits when solving for a centre distance: float rounding only.
-SHIFT_SLACK = 1e-12
-
-
-def inv_inverse(value: float) -> float:
-    """The angle α with inv α = value (Newton on tan α − α, from a cube-root start)."""
-    if value <= 0.0:
-        return 0.0
-    a = float((3.0 * value) ** (1.0 / 3.0))
-    for _ in range(50):
-        f = math.tan(a) - a - value
-        a_new = a - f / math.tan(a) ** 2
-        if abs(a_new - a) < 1e-15:
-            return a_new
-        a = a_new
-    return a
-
-
-def nominal_distance(module_mm: float, z1: int, z2: int, internal: bool) -> float:
-    """a = m(z1 + z2)/2, or m(z2 − z1)/2 for a pinion in a ring."""
-    return module_mm * ((z2 - z1) if internal else (z1 + z2)) / 2.0
+# is in gearsvg.limits, with the other defaults, and imported above; the pair's design on the
+# teeth alone (BACKLASH_METHODS, inv_inverse, the shifts) is gearsvg.profiles.involute_pair's.
 
 
 def make_pair(
@@ -106,55 +90,21 @@ def make_pair(
     (default "pinion" and "mate" or "ring").
     """
     opts = dict(mate_options or {})
-    internal = bool(opts.get("internal", False))
-    if pinion.internal:
-        raise ValueError("the first gear of a pair is the pinion; mark the mate internal instead")
-    if backlash_by not in BACKLASH_METHODS:
-        raise ValueError(f"backlash-by {backlash_by!r} is not one of {', '.join(BACKLASH_METHODS)}")
-    m, z1 = pinion.module_mm, pinion.teeth
-    jt = DEFAULT_BACKLASH_PER_MODULE * m if backlash_mm is None else backlash_mm
-    if internal and mate_teeth <= z1:
-        raise ValueError(f"a ring must have more teeth than its pinion: mate {mate_teeth} <= teeth {z1}")
-    thin = jt if backlash_by == "teeth" else 0.0
-    pin = pinion.with_tooth(backlash_mm=thin)
-    # A ring's root is always an arc: a generated root is the pinion's alone.
-    opts.setdefault(
-        "root", "auto" if internal and pinion.involute.root == "generated" else pinion.involute.root
+    body = {k: opts.pop(k) for k in BODY_FIELDS if k in opts}
+    mesh = design_pair(pinion.involute, mate_teeth, backlash_mm, backlash_by, opts, names)
+    return pair_of(pinion, mesh, body)
+
+
+def pair_of(pinion: GearSpec, mesh: Mesh, mate_body: dict[str, Any] | None = None) -> PairSpec:
+    """The pair ``mesh`` designs (gearsvg.profiles.involute_pair), the pinion's body kept and
+    the mate's ``mate_body`` (gearsvg.parts.spec.BODY_FIELDS)."""
+    pin = GearSpec(
+        tooth=mesh.driver, bore_mm=pinion.bore_mm, outer_diameter_mm=pinion.outer_diameter_mm, hub=pinion.hub
     )
-    opts.setdefault("rack_tip_coef", pinion.involute.rack_tip_coef)  # None: each gear's own default
-    mate = GearSpec(
-        module_mm=m,
-        teeth=mate_teeth,
-        pressure_angle_deg=pinion.involute.pressure_angle_deg,
-        fit=pinion.involute.fit,
-        backlash_mm=thin,
-        tolerance_mm=pinion.tolerance_mm,
-        curves=pinion.curves,
-        **opts,
+    mate = GearSpec.of(mesh.driven, **(mate_body or {}))
+    return PairSpec(
+        pin, mate, mesh.backlash_mm, mesh.backlash_by, mesh.center_distance_mm, mesh.working_pressure_angle
     )
-    for name, gear in zip(names or ("pinion", "ring" if internal else "mate"), (pin, mate), strict=True):
-        try:
-            tooth_period(gear.involute)
-        except GeometryError as e:
-            raise e.about(name) from None
-    alpha = pinion.involute.pressure_angle
-    a0 = nominal_distance(m, z1, mate_teeth, internal)
-    if internal:
-        target = inv(alpha) + ((mate.involute.space_width_mm - pin.involute.tooth_thickness_mm) - jt) / (
-            2.0 * a0
-        )
-    else:
-        gap = pin.circular_pitch_mm - pin.involute.tooth_thickness_mm - mate.involute.tooth_thickness_mm
-        target = inv(alpha) + (jt - gap) / (2.0 * a0)
-    if target <= 0.0:
-        raise GeometryError(
-            f"backlash {fmt_mm(jt)} mm cannot be made by moving the centres of this pair "
-            "(the working pressure angle would vanish)",
-            (("use", "backlash-by teeth"), ("raise", "shift"), ("raise", "mate-shift")),
-        )
-    alpha_w = inv_inverse(target)
-    a = a0 * math.cos(alpha) / math.cos(alpha_w)
-    return PairSpec(pin, mate, jt, backlash_by, a, alpha_w)
 
 
 # ----------------------------------------------------------------------- outline sampling
@@ -168,64 +118,11 @@ def shifts_for_distance(
     backlash_by: str,
     internal: bool,
 ) -> tuple[float, float]:
-    """(x1, x2) that mesh at ``distance_mm`` with backlash jt, split as the README says.
-
-    cos α' = a·cos α / A.  External: x1 + x2 = (t + 2a(inv α' − inv α) − jt)/(2m·tan α); ring:
-    x2 − x1 = (jt + 2a(inv α' − inv α) − t)/(2m·tan α), where t = jt when the teeth are thinned
-    for it and 0 otherwise.  The pinion takes its undercut-free shift first (rack straight
-    flank, gearsvg.profiles.rackcut.undercut_free_shift); an external mate takes its own next, and what
-    is left over is shared equally.  A ring takes the rest of the difference.
-    """
-    from gearsvg.profiles.rackcut import undercut_free_shift
-
-    m, z1, alpha = pinion.module_mm, pinion.teeth, pinion.involute.pressure_angle
-    a0 = nominal_distance(m, z1, mate_teeth, internal)
-    c = a0 * math.cos(alpha) / distance_mm
-    if not 0.0 < c <= 1.0:
-        raise GeometryError(
-            f"center-distance {fmt_mm(distance_mm)} mm is too short for these gears: at least "
-            f"{fmt_mm(a0 * math.cos(alpha))} mm (the base circles' distance) is needed"
-        )
-    alpha_w = math.acos(c)
-    t = backlash_mm if backlash_by == "teeth" else 0.0
-    k = 2.0 * m * math.tan(alpha)
-    swing = 2.0 * a0 * (inv(alpha_w) - inv(alpha))
-    x1 = undercut_free_shift(z1, alpha, pinion.involute.ha, pinion.involute.hf, pinion.involute.rack_tip)
-    x2_min = undercut_free_shift(
-        mate_teeth, alpha, pinion.involute.ha, pinion.involute.hf, pinion.involute.rack_tip
+    """(x1, x2) that mesh at ``distance_mm`` with backlash jt, the pinion's and the mate's
+    (gearsvg.profiles.involute_pair.shifts_for_distance, on the pinion's teeth)."""
+    return involute_pair.shifts_for_distance(
+        pinion.involute, mate_teeth, distance_mm, backlash_mm, backlash_by, internal
     )
-    lo, hi = LIMITS["shift"].low, LIMITS["shift"].high
-    if internal:
-        # x2 − x1 = (jt + swing − t)/k, x1 fixed: the ring's x2 = x1 + D runs from lo to hi.
-        reach = (lo - x1, hi - x1)
-
-        def swing_for(d: float) -> float:
-            return d * k - backlash_mm + t
-
-        shifts = (x1, x1 + (backlash_mm + swing - t) / k)
-    else:
-        # x1 + x2 = (t + swing − jt)/k; below x1 + x2_min the mate takes what is left, above it
-        # both grow by half the excess, so the larger reaches hi first.
-        reach = (lo + x1, 2.0 * hi - abs(x1 - x2_min))
-
-        def swing_for(d: float) -> float:
-            return d * k + backlash_mm - t
-
-        total = (t + swing - backlash_mm) / k
-        first = x1 + (total - x1 - x2_min) / 2.0 if total >= x1 + x2_min else x1
-        shifts = (first, total - first)
-    if not all(lo - SHIFT_SLACK <= x <= hi + SHIFT_SLACK for x in shifts):
-        ends = sorted(
-            a0 * math.cos(alpha) / math.cos(inv_inverse(inv(alpha) + swing_for(d) / (2.0 * a0)))
-            for d in reach
-        )
-        ring = " (a pinion in its ring)" if internal else ""
-        raise GeometryError(
-            f"center-distance {fmt_mm(distance_mm)} mm is out of reach for {z1} and {mate_teeth} "
-            f"teeth{ring}: profile shifts of {fmt_mm(lo)} to {fmt_mm(hi)} × module reach "
-            f"{fmt_mm(ends[0])} to {fmt_mm(ends[1])} mm (standard {fmt_mm(a0)} mm)"
-        )
-    return shifts
 
 
 class _Mesh:
@@ -308,12 +205,6 @@ def overlap_depth(pair: PairSpec, pinion_turn: float, mate_extra: float = 0.0, s
 # ----------------------------------------------------------------------- the report
 
 
-def _form_roll(spec: GearSpec) -> float:
-    """Roll length Rb·θ where the drawn involute starts (external) or ends (ring)."""
-    fl = tooth_period(spec.involute).flank
-    return fl.base_radius * (fl.theta_hi if spec.internal else fl.theta_lo)
-
-
 def mesh_report(
     pair: PairSpec, names: tuple[str, str] | None = None, sweep_steps_per_pitch: int = 40
 ) -> MeshReport:
@@ -323,29 +214,13 @@ def mesh_report(
     """
     p1, p2 = pair.pinion, pair.mate
     a, aw = pair.center_distance_mm, pair.working_pressure_angle
-    rb1, rb2 = p1.involute.base_radius_mm, p2.involute.base_radius_mm
-    ra1 = p1.tip_radius_mm
-    ra2 = max(p2.tip_radius_mm, rb2) if pair.internal else p2.tip_radius_mm
-    g1 = math.sqrt(ra1 * ra1 - rb1 * rb1)
-    g2 = math.sqrt(ra2 * ra2 - rb2 * rb2)
-    line = a * math.sin(aw)  # distance between the two base-circle tangency points
-    pb = math.pi * p1.module_mm * math.cos(p1.involute.pressure_angle)
     names = names or ("pinion", "ring" if pair.internal else "mate")
     pin, other = names
     # Along the line of action, as roll lengths u on the pinion (from its tangency point T1):
     # the pinion's tip at g1, the mate's tip and the ends of both drawn involutes.
-    f1, f2 = _form_roll(p1), _form_roll(p2)
-    if pair.internal:
-        mate_tip, mate_form = g2 - line, f2 - line  # the ring's inner tip; its involute's top
-    else:
-        mate_tip, mate_form = line - g2, line - f2
-    eps = (min(g1, mate_form) - max(mate_tip, f1)) / pb
-    if eps <= 0.0:
-        raise GeometryError(
-            f"the gears do not mesh: at the centre distance {fmt_mm(a)} mm their teeth never meet "
-            f"on the line of action (contact ratio {eps:.3f})",
-            (("lower", "backlash"), ("lower", "shift"), ("lower", "mate-shift")),
-        )
+    loa = line_of_action(pair.mesh)
+    g1, mate_tip, f1, mate_form = loa.pinion_tip, loa.mate_tip, loa.pinion_form, loa.mate_form
+    eps = contact_ratio(pair.mesh)
     warn: list[Notice] = []
     low = contact_ratio_warning(eps)
     if low is not None:

@@ -16,6 +16,7 @@ from typing import Protocol
 from gearsvg.errors import Notice
 from gearsvg.geometry import Contour, Line, Vec
 from gearsvg.parts.spec import GearSpec
+from gearsvg.profiles.system import Mesh
 
 __all__ = [
     "OVERLAP_TOLERANCE_PER_MODULE",
@@ -61,6 +62,20 @@ class PairSpec:
     def ratio(self) -> float:
         """Mate turns per pinion turn: z1/z2 (opposite sense for an external pair)."""
         return self.pinion.teeth / self.mate.teeth
+
+    @property
+    def mesh(self) -> Mesh:
+        """The pair's teeth as their tooth system's contract has them (its ``contact_ratio``
+        reads this)."""
+        return Mesh(
+            self.pinion.tooth,
+            self.mate.tooth,
+            self.names,
+            self.backlash_mm,
+            self.center_distance_mm,
+            self.backlash_by,
+            self.working_pressure_angle,
+        )
 
 
 class OutlineIndex:

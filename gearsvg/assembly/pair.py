@@ -13,17 +13,16 @@ from __future__ import annotations
 import math
 from typing import Any, Protocol
 
-from gearsvg.assembly.involute_mesh import make_pair, mesh_report, shifts_for_distance
+from gearsvg.assembly.involute_mesh import mesh_report, pair_of
 from gearsvg.assembly.meshing import MeshReport, PairSpec
 from gearsvg.assembly.placed import Placed, mark_arm, motion_of, placed_part
 from gearsvg.assembly.plate import PLATE_GAP_MM, PlateSpec, plate_contours
 from gearsvg.errors import GeometryError, Notice, Opt
 from gearsvg.geometry import Drawing, Motion, Part, Vec, cross
-from gearsvg.limits import DEFAULT_BACKLASH_PER_MODULE
 from gearsvg.numfmt import fmt_mm
 from gearsvg.parts.dimensions import Value
 from gearsvg.parts.spec import GearSpec
-from gearsvg.profiles.rackcut import auto_shift
+from gearsvg.profiles.involute_pair import pair_teeth, pair_words
 from gearsvg.profiles.registry import profile_holes
 
 
@@ -109,60 +108,25 @@ def build_pair(
     mate_bore_mm: float | None = None,
     outer_diameter_mm: float | None = None,
 ) -> PairSpec:
-    """``pinion`` in mesh with a mate of ``mate_teeth`` teeth (a ring when ``internal``).
-
-    ``mate_shift`` may be ``"auto"``: the mate's least shift without undercut, with the
-    pinion's proportions.  With ``center_distance_mm`` both shifts are solved for
-    (:func:`~gearsvg.assembly.involute_mesh.shifts_for_distance`) and replace the pinion's and the
-    mate's; the backlash defaults to 0.04·m (:func:`~gearsvg.assembly.involute_mesh.make_pair`).
+    """``pinion`` in mesh with a mate of ``mate_teeth`` teeth (a ring when ``internal``): the
+    involute's pair (gearsvg.profiles.involute_pair.pair_teeth, whose ``mate_shift`` may be
+    ``"auto"`` and whose ``center_distance_mm`` solves for both shifts), the pinion's body
+    kept, the mate's a bore, or a ring's outer diameter; the backlash defaults to 0.04·m.
     """
-    if center_distance_mm is not None:
-        jt = DEFAULT_BACKLASH_PER_MODULE * pinion.module_mm if backlash_mm is None else backlash_mm
-        x1, mate_shift = shifts_for_distance(
-            pinion, mate_teeth, center_distance_mm, jt, backlash_by, internal
-        )
-        pinion = pinion.with_tooth(shift=x1)
-    if mate_shift == "auto":
-        mate_shift = auto_shift(
-            mate_teeth,
-            pinion.involute.pressure_angle_deg,
-            internal,
-            pinion.involute.addendum_coef,
-            pinion.involute.dedendum_coef,
-            pinion.involute.rack_tip_coef,
-        )
-    mate: dict[str, object] = {"internal": internal, "shift": mate_shift}
-    if internal:
-        mate["outer_diameter_mm"] = outer_diameter_mm
-    else:
-        mate["bore_mm"] = mate_bore_mm
+    mesh = pair_teeth(
+        pinion.involute,
+        mate_teeth,
+        internal=internal,
+        backlash_mm=backlash_mm,
+        backlash_by=backlash_by,
+        mate_shift=mate_shift,
+        center_distance_mm=center_distance_mm,
+    )
+    body = {"outer_diameter_mm": outer_diameter_mm} if internal else {"bore_mm": mate_bore_mm}
     try:
-        return make_pair(pinion, mate_teeth, backlash_mm, backlash_by, mate)
+        return pair_of(pinion, mesh, body)
     except GeometryError as e:
         raise e.about(None, pair_words(e.gear, internal, center_distance_mm is not None)) from None
-
-
-def pair_words(gear: str | None, internal: bool, distance_given: bool) -> dict[str, str | None]:
-    """How a gear's advice reads in :func:`build_pair`'s words, for the pinion or its mate.
-
-    The mate's teeth are ``mate``, its shift ``mate-shift``; it takes its module, pressure
-    angle, root and rack tip from the pinion but keeps the standard addendum, dedendum and
-    fillet, which nothing of the pair changes.  With a centre distance, it chooses the shifts
-    (:func:`~gearsvg.assembly.involute_mesh.shifts_for_distance`): the mate's, and an external
-    pinion's, grow with it; a ring's pinion keeps its least undercut-free shift.
-    """
-    shift = "center-distance" if distance_given else None
-    if gear == "pinion":
-        return {"shift": None if distance_given and internal else shift or "shift"}
-    if gear is None:
-        return {}
-    return {
-        "teeth": "mate",
-        "shift": shift or "mate-shift",
-        "addendum": None,
-        "dedendum": None,
-        "fillet": None,
-    }
 
 
 def pair_report(pair: PairSpec, names: tuple[str, str] | None = None) -> MeshReport:

@@ -156,7 +156,7 @@ def profile_mesh_report(
 def contact_ratio_of(pair: PairSpec) -> float:
     """A pair's contact ratio, as its tooth system gives it (for a cycloidal or lantern pair:
     the wheel's arc of action, recess only, over the circular pitch, whichever drives)."""
-    return pair.pinion.system.contact_ratio(pair.pinion.tooth, pair.mate.tooth)
+    return pair.pinion.system.contact_ratio(pair.mesh)
 
 
 def profile_mesh_dimensions(pair: PairSpec, rep: MeshReport) -> dict[str, Value]:

@@ -187,10 +187,12 @@ class CycloidalSystem:
         jt = math.pi * module_mm - driver.tooth_thickness_mm - driven.tooth_thickness_mm
         return Mesh(driver, driven, names, jt, driver.pitch_radius_mm + driven.pitch_radius_mm)
 
-    def contact_ratio(self, driver: CycloidalSpec, driven: CycloidalSpec) -> float:
+    def contact_ratio(self, mesh: Mesh) -> float:
         """The wheel's recess arc of action over the circular pitch, whichever drives."""
-        from gearsvg.profiles.cycloid import recess_contact_ratio
+        from gearsvg.profiles.cycloid import CycloidalSpec, recess_contact_ratio
 
+        driver, driven = mesh.driver, mesh.driven
+        assert isinstance(driver, CycloidalSpec) and isinstance(driven, CycloidalSpec)
         wheel = driver if driver.role == "wheel" else driven
         return recess_contact_ratio(wheel)
 

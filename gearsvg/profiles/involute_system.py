@@ -141,12 +141,49 @@ class InvoluteSystem:
         backlash_mm: float | None = None,
         tolerance_mm: float | None = None,
         curves: str = "cubic",
+        backlash_by: str | None = None,
+        internal: bool = False,
+        mate_shift: float | str = 0.0,
+        center_distance_mm: float | None = None,
         **options: Any,
     ) -> Mesh:
-        raise ValueError("an involute pair is gearsvg.assembly.pair.build_pair's (shifts, centre distance)")
+        """The pinion of ``teeth`` (``options``: its InvoluteSpec fields; a shift of "auto" its
+        least without undercut) in mesh with a mate of ``mate_teeth`` (a ring where
+        ``internal``) of shift ``mate_shift`` (or "auto"), with backlash jt (default 0.04·m)
+        made by ``backlash_by`` ("center", the default, or "teeth"); with
+        ``center_distance_mm`` both shifts are solved for
+        (gearsvg.profiles.involute_pair.pair_teeth)."""
+        from gearsvg.profiles.involute_pair import pair_teeth
 
-    def contact_ratio(self, driver: InvoluteSpec, driven: InvoluteSpec) -> float:
-        raise ValueError("an involute pair's contact ratio is gearsvg.assembly.involute_mesh.mesh_report's")
+        if options.get("shift") == "auto":
+            from gearsvg.profiles.rackcut import auto_shift
+
+            options["shift"] = auto_shift(
+                teeth,
+                options.get("pressure_angle_deg", 20.0),
+                False,
+                options.get("addendum_coef"),
+                options.get("dedendum_coef"),
+                options.get("rack_tip_coef"),
+            )
+        pinion = self.spec(
+            module_mm=module_mm, teeth=teeth, tolerance_mm=tolerance_mm, curves=curves, **options
+        )
+        return pair_teeth(
+            pinion,
+            mate_teeth,
+            internal=internal,
+            backlash_mm=backlash_mm,
+            backlash_by=backlash_by or "center",
+            mate_shift=mate_shift,
+            center_distance_mm=center_distance_mm,
+        )
+
+    def contact_ratio(self, mesh: Mesh) -> float:
+        """ε along the line of action (gearsvg.profiles.involute_pair.contact_ratio)."""
+        from gearsvg.profiles.involute_pair import contact_ratio
+
+        return contact_ratio(mesh)
 
 
 #: The involute tooth system.

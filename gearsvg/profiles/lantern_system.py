@@ -176,11 +176,11 @@ class LanternSystem:
         jt = driver.backlash_value_mm
         return Mesh(driver, driven, ("wheel", "lantern"), jt, driver.pitch_radius_mm + driven.pitch_radius_mm)
 
-    def contact_ratio(self, driver: Lantern, driven: Lantern) -> float:
+    def contact_ratio(self, mesh: Mesh) -> float:
         """The wheel's (a lantern wheel acts in recess only)."""
         from gearsvg.profiles.lantern import LanternSpec
 
-        wheel = driver if isinstance(driver, LanternSpec) else driven
+        wheel = mesh.driver if isinstance(mesh.driver, LanternSpec) else mesh.driven
         assert isinstance(wheel, LanternSpec)
         return wheel.contact_ratio
 

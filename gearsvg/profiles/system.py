@@ -156,13 +156,18 @@ def contact_ratio_warning(ratio: float, least: float = MIN_CONTACT_RATIO, advice
 
 class Mesh(NamedTuple):
     """A pair of one tooth system as its :meth:`ToothSystem.pair` designs it: the driver (at the
-    origin) and the driven gear, their names, the pair's backlash and centre distance."""
+    origin; in a ring pair, the pinion in the ring) and the driven gear, their names, the
+    pair's backlash, its centre distance, how the backlash is made ("teeth": thinner teeth;
+    "center": the centres moved apart) and the working pressure angle (radians; 0 for a
+    system with no line of action)."""
 
     driver: ToothSpec
     driven: ToothSpec
     names: tuple[str, str]
     backlash_mm: float
     center_distance_mm: float
+    backlash_by: str = "teeth"
+    working_pressure_angle: float = 0.0
 
 
 class ToothSystem(Protocol):
@@ -245,6 +250,7 @@ class ToothSystem(Protocol):
         """A pair: the gear of ``teeth`` drives its mate of ``mate_teeth``."""
         ...
 
-    def contact_ratio(self, driver: Any, driven: Any) -> float:
-        """The pair's contact ratio."""
+    def contact_ratio(self, mesh: Mesh) -> float:
+        """The contact ratio of a pair as :meth:`pair` designed it (its centre distance and
+        working pressure angle too); GeometryError where the teeth never meet."""
         ...

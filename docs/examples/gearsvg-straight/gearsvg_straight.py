@@ -180,7 +180,7 @@ class StraightSystem:
     def pair(self, **options: Any) -> Mesh:
         raise ValueError("straight-sided pairs are not drawn by this example")
 
-    def contact_ratio(self, driver: StraightSpec, driven: StraightSpec) -> float:
+    def contact_ratio(self, mesh: Mesh) -> float:
         raise ValueError("straight-sided pairs are not drawn by this example")
 
 
