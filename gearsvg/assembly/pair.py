@@ -11,7 +11,8 @@ Placement and phase:
 from __future__ import annotations
 
 import math
-from typing import Any, Protocol
+from collections.abc import Callable
+from typing import Any, NamedTuple, Protocol
 
 from gearsvg.assembly.involute_mesh import mesh_report, pair_of
 from gearsvg.assembly.meshing import MeshReport, PairSpec
@@ -24,6 +25,7 @@ from gearsvg.parts.dimensions import Value
 from gearsvg.parts.spec import GearSpec
 from gearsvg.profiles.involute_pair import pair_teeth, pair_words
 from gearsvg.profiles.registry import profile_holes
+from gearsvg.profiles.system import MESH_CHECKS
 
 
 def pair_placement(pair: PairSpec) -> tuple[Placed, Placed]:
@@ -129,14 +131,38 @@ def build_pair(
         raise e.about(None, pair_words(e.gear, internal, center_distance_mm is not None)) from None
 
 
-def pair_report(pair: PairSpec, names: tuple[str, str] | None = None) -> MeshReport:
-    """The mesh report of any pair: the involute's (gearsvg.assembly.involute_mesh.mesh_report), or the
-    rotation check of the other tooth systems (gearsvg.assembly.profile_mesh)."""
-    if not pair.pinion.system.needs_mate:
-        return mesh_report(pair, names)
-    from gearsvg.assembly.profile_mesh import profile_mesh_report
+class MeshCheck(NamedTuple):
+    """A mesh check: its report of a pair, and the rows ``info`` prints of that report."""
 
-    return profile_mesh_report(pair, names)
+    report: Callable[[PairSpec, tuple[str, str] | None], MeshReport]
+    dimensions: Callable[[PairSpec, MeshReport], dict[str, Value]]
+
+
+def mesh_check(pair: PairSpec) -> MeshCheck:
+    """The check the pair's tooth system declares (ToothSystem.mesh_check, one of
+    gearsvg.profiles.system.MESH_CHECKS): "line-of-action" is gearsvg.assembly.involute_mesh's,
+    "rotation" gearsvg.assembly.profile_mesh's."""
+    name = pair.pinion.system.mesh_check
+    if name == "line-of-action":
+        return MeshCheck(mesh_report, mesh_dimensions)
+    if name == "rotation":
+        from gearsvg.assembly.profile_mesh import profile_mesh_dimensions, profile_mesh_report
+
+        return MeshCheck(profile_mesh_report, profile_mesh_dimensions)
+    raise ValueError(
+        f"tooth system {pair.pinion.system.name!r} declares the mesh check {name!r}, "
+        f"not one of {', '.join(MESH_CHECKS)}"
+    )
+
+
+def pair_report(pair: PairSpec, names: tuple[str, str] | None = None) -> MeshReport:
+    """The mesh report of any pair, by the check its tooth system declares (:func:`mesh_check`)."""
+    return mesh_check(pair).report(pair, names)
+
+
+def pair_dimensions(pair: PairSpec, rep: MeshReport) -> dict[str, Value]:
+    """The mesh data ``gearsvg info --mate`` prints of any pair, keyed by name and unit, in order."""
+    return mesh_check(pair).dimensions(pair, rep)
 
 
 def mesh_prefix(names: tuple[str, str] | None = None) -> str:
@@ -224,7 +250,8 @@ def collision_refusal(rep: MeshReport, names: tuple[str, str] | None = None) -> 
 
 
 def mesh_dimensions(pair: PairSpec, rep: MeshReport) -> dict[str, Value]:
-    """The mesh data ``gearsvg info --mate`` prints, keyed by name and unit, in order."""
+    """The mesh data ``gearsvg info --mate`` prints of a pair checked along its line of action
+    (the involute's), keyed by name and unit, in order."""
     first_order = pair.backlash_mm / (2.0 * math.tan(pair.pinion.involute.pressure_angle))
     return {
         "mate_teeth": pair.mate.teeth,
@@ -249,15 +276,20 @@ def build_profile_pair(
     mate_teeth: int,
     *,
     backlash_mm: float | None = None,
+    backlash_by: str | None = None,
     tolerance_mm: float | None = None,
     curves: str = "cubic",
     bore_mm: float | None = None,
     mate_bore_mm: float | None = None,
+    outer_diameter_mm: float | None = None,
     **options: Any,
 ) -> PairSpec:
-    """A pair of a tooth system designed for its mate (gearsvg.profiles.system.ToothSystem.pair),
+    """A pair of any tooth system, as its contract designs it (gearsvg.profiles.system.ToothSystem.pair),
     at the centre distance it gives: the gear of ``teeth`` drives, at the origin.  ``options``
-    are the system's own (cycloidal: ``addendum_form``; lantern: ``pin_diameter_mm``)."""
+    are the system's own and the shared ones it takes (cycloidal: ``addendum_form``; lantern:
+    ``pin_diameter_mm``; involute: its tooth options, ``internal``, ``mate_shift``,
+    ``center_distance_mm``); None is left out.  The driver's body is ``bore_mm``; the driven
+    gear's ``mate_bore_mm``, or a ring's ``outer_diameter_mm``."""
     from gearsvg.profiles.registry import get
 
     mesh = get(profile).pair(
@@ -267,14 +299,18 @@ def build_profile_pair(
         backlash_mm=backlash_mm,
         tolerance_mm=tolerance_mm,
         curves=curves,
+        backlash_by=backlash_by,
         **{k: v for k, v in options.items() if v is not None},
     )
+    ring = mesh.driven.internal
     return PairSpec(
         GearSpec.of(mesh.driver, bore_mm=bore_mm),
-        GearSpec.of(mesh.driven, bore_mm=mate_bore_mm),
+        GearSpec.of(
+            mesh.driven, **({"outer_diameter_mm": outer_diameter_mm} if ring else {"bore_mm": mate_bore_mm})
+        ),
         mesh.backlash_mm,
-        "teeth",
+        mesh.backlash_by,
         mesh.center_distance_mm,
-        0.0,
+        mesh.working_pressure_angle,
         mesh.names,
     )

@@ -103,7 +103,7 @@ def accuracy(
         raise click.BadParameter(f"{plot_path!r} is not an .svg file", param_hint="'--plot'")
     curves = "cubic" if fmt_opt == "svg" or dxf_curves == "spline" else dxf_curves[:-1]
     decimals = output_precision(precision, tolerance_mm)
-    from gearsvg.cli.profile import involute_options, mate_systems, system_named, the_involute
+    from gearsvg.cli.profile import involute_options, mate_systems, system_named
 
     tooth = involute_options(
         pressure_angle_deg=pressure_angle_deg,
@@ -117,7 +117,9 @@ def accuracy(
         root=root,
         rack_tip_coef=rack_tip_coef,
     )
-    if not the_involute(system_named(profile)):
+    # The involute flank's own report, or the exact curves every other system gives
+    # (ToothSystem.accuracy_report).
+    if system_named(profile).accuracy_report != "involute-flank":
         if plot_path is not None:
             raise click.UsageError("--plot draws the involute's deviation; give --profile involute")
         _system_accuracy(

@@ -34,7 +34,7 @@ from gearsvg.cli.options import (
     pair_options,
     size_options,
 )
-from gearsvg.cli.profile import ProfileCommand, build_pair, build_spec, build_system_pair
+from gearsvg.cli.profile import ProfileCommand, build_spec, build_system_pair
 from gearsvg.cli.types import resolve_module
 from gearsvg.errors import GeometryError, Notice
 from gearsvg.profiles.registry import PROFILES
@@ -399,7 +399,7 @@ def pair(
         margin=margin,
     )
     check_animate(out, animate)
-    from gearsvg.cli.profile import mate_systems, take_profile, the_involute
+    from gearsvg.cli.profile import take_profile
 
     copies = int(plates)
     own = {**system_options, "plates": plates}
@@ -451,43 +451,21 @@ def pair(
         return Job(out, lambda say: out.encode(rack_parts(say), apart=kerf_mm > 0.0))
     if rack_height_mm is not None:
         raise click.UsageError("--rack-height applies to --rack")
-    if not (system.needs_mate or the_involute(system)):
-        raise click.UsageError(
-            f"`pair` draws involute pairs and --profile {mate_systems()}, not {system.name}"
-        )
-    if system.needs_mate:
-        spec = build_system_pair(
-            system,
-            own=own,
-            tooth=pair_tooth,
-            module_mm=module,
-            teeth=teeth,
-            mate=mate,
-            backlash_mm=backlash_mm,
-            tolerance_mm=out.tolerance_mm,
-            curves=out.curves,
-            bore_mm=bore_mm,
-            mate_bore_mm=mate_bore_mm,
-        )
-    else:
-        spec = build_pair(
-            profile=PROFILES[0],
-            own={},
-            tooth=tooth,
-            module_mm=module,
-            teeth=teeth,
-            mate=mate,
-            internal=internal,
-            mate_shift=mate_shift,
-            center_distance_mm=center_distance_mm,
-            backlash_mm=backlash_mm,
-            backlash_by=backlash_by,
-            bore_mm=bore_mm,
-            mate_bore_mm=mate_bore_mm,
-            outer_diameter_mm=outer_diameter_mm,
-            tolerance_mm=out.tolerance_mm,
-            curves=out.curves,
-        )
+    spec = build_system_pair(
+        system,
+        own=own,
+        tooth=pair_tooth,
+        module_mm=module,
+        teeth=teeth,
+        mate=mate,
+        backlash_mm=backlash_mm,
+        backlash_by=backlash_by,
+        tolerance_mm=out.tolerance_mm,
+        curves=out.curves,
+        bore_mm=bore_mm,
+        mate_bore_mm=mate_bore_mm,
+        outer_diameter_mm=outer_diameter_mm,
+    )
 
     def make(say: Say) -> bytes:
         from gearsvg.assembly.pair import laid_apart, pair_motion, pair_parts

@@ -11,7 +11,7 @@ import click
 from gearsvg.cli.drive import drive_instead, or_a_drive
 from gearsvg.cli.jobs import library, warn
 from gearsvg.cli.options import BACKLASH_DEFAULT, BACKLASH_HELP, gear_options, option
-from gearsvg.cli.profile import ProfileCommand, build_pair, build_spec
+from gearsvg.cli.profile import ProfileCommand, build_spec, build_system_pair
 from gearsvg.cli.types import resolve_module
 from gearsvg.numfmt import fmt, quantize
 
@@ -52,9 +52,10 @@ def _info_rows(spec: GearSpec) -> list[Row]:
 
 
 def _mesh_rows(pair: PairSpec, rep: MeshReport) -> list[Row]:
-    from gearsvg.assembly.pair import mesh_dimensions
+    """The rows of a pair's mesh, as its mesh check gives them (gearsvg.assembly.pair.pair_dimensions)."""
+    from gearsvg.assembly.pair import pair_dimensions
 
-    return _rows(mesh_dimensions(pair, rep))
+    return _rows(pair_dimensions(pair, rep))
 
 
 UNITS = {"_mm": " mm", "_deg": "°"}
@@ -203,45 +204,43 @@ def info(
             _print_rows(rows, max(len(label) for label, _, _ in rows))
             warn(warnings)
         return
-    from gearsvg.assembly.involute_mesh import mesh_report
-    from gearsvg.cli.profile import mate_systems, the_involute
+    from gearsvg.assembly.pair import pair_report
+    from gearsvg.cli.profile import take_profile
 
-    if not the_involute(system):
-        raise click.UsageError(f"--mate applies to involute gears and --profile {mate_systems()}")
+    system = take_profile(profile, system_options, tooth)
     if bore_mm is not None:
         raise click.UsageError("--bore is not used by info --mate")
-    pinion_tooth = {k: v for k, v in tooth.items() if k not in ("internal", "outer_diameter_mm")}
-    pr = build_pair(
-        profile=profile,
+    pr = build_system_pair(
+        system,
         own=system_options,
-        tooth=pinion_tooth,
+        tooth={**tooth, "mate_shift": 0.0},
         module_mm=module,
         teeth=teeth,
         mate=mate,
-        internal=internal,
-        mate_shift=0.0,
-        center_distance_mm=None,
         backlash_mm=backlash_mm,
         backlash_by=backlash_by,
+        tolerance_mm=None,
+        curves="cubic",
         bore_mm=None,
         mate_bore_mm=None,
         outer_diameter_mm=outer_diameter_mm,
     )
-    rep = library(lambda: mesh_report(pr))
+    rep = library(lambda: pair_report(pr))
     pin_rows, mate_rows, mesh_rows = _info_rows(pr.pinion), _info_rows(pr.mate), _mesh_rows(pr, rep)
+    first, second = pr.names
     if as_json:
         doc = {
-            "pinion": {key: _json_value(v) for _, key, v in pin_rows},
-            "mate": {key: _json_value(v) for _, key, v in mate_rows},
+            first: {key: _json_value(v) for _, key, v in pin_rows},
+            second: {key: _json_value(v) for _, key, v in mate_rows},
             "mesh": {key: _json_value(v) for _, key, v in mesh_rows},
             "warnings": list(rep.warnings),
         }
         click.echo(json.dumps(doc, indent=2))
         return
     width = max(len(label) for label, _, _ in pin_rows + mesh_rows)
-    click.echo("pinion")
+    click.echo(first)
     _print_rows(pin_rows, width)
-    click.echo("\nmate")
+    click.echo(f"\n{second}")
     _print_rows(mate_rows, width)
     click.echo("\nmesh")
     _print_rows(mesh_rows, width)
@@ -265,7 +264,6 @@ def _system_info(
     import json
 
     from gearsvg.assembly.pair import build_profile_pair, pair_report
-    from gearsvg.assembly.profile_mesh import profile_mesh_dimensions
     from gearsvg.cli.profile import need_mate, own_options, take_profile
 
     system = take_profile(profile, own, tooth)
@@ -288,7 +286,7 @@ def _system_info(
     rep = library(lambda: pair_report(pr))
     names = pr.names or ("driver", "driven")
     parts = [_info_rows(g) for g in (pr.pinion, pr.mate)]
-    mesh = _rows(profile_mesh_dimensions(pr, rep))
+    mesh = _mesh_rows(pr, rep)
     if as_json:
         doc: dict[str, Any] = {
             n: {key: _json_value(v) for _, key, v in r} for n, r in zip(names, parts, strict=True)

@@ -1,5 +1,5 @@
 """``--profile``: which tooth system a command draws, the checks that go with it, and its spec
-(or an involute or a system's pair); and :class:`ProfileCommand`, the commands that take it.
+(or a pair of any system); and :class:`ProfileCommand`, the commands that take it.
 
 The tooth systems are gearsvg.profiles.registry's: their names, their own options and which of
 the involute's tooth options they take.  The involute keeps every option; a system designed
@@ -210,70 +210,8 @@ def mate_systems() -> str:
     return " or ".join(n for n in PROFILES if get(n).needs_mate)
 
 
-def the_involute(system: ToothSystem) -> bool:
-    """Whether ``system`` is the involute, whose pairs, racks and reports are its own."""
-    return system is get(PROFILES[0])
-
-
-def build_pair(
-    *,
-    profile: str,
-    own: Mapping[str, Any],
-    tooth: Mapping[str, Any],
-    module_mm: float,
-    teeth: int,
-    mate: int,
-    internal: bool,
-    mate_shift: float | str,
-    center_distance_mm: float | None,
-    backlash_mm: float | None,
-    backlash_by: str,
-    bore_mm: float | None,
-    mate_bore_mm: float | None,
-    outer_diameter_mm: float | None,
-    tolerance_mm: float | None = None,
-    curves: str = "cubic",
-) -> PairSpec:
-    """An involute pair (gearsvg.assembly.pair.build_pair): the pinion of ``teeth`` and its
-    ``tooth`` options, and its mate of ``mate`` teeth, a ring where ``internal``.
-
-    With --center-distance, the shifts are solved for (gearsvg.assembly.involute_mesh.shifts_for_distance).
-    """
-    from gearsvg.assembly.pair import build_pair as pair_of
-
-    if internal and mate_bore_mm is not None:
-        raise click.UsageError(
-            "--mate-bore applies to an external mate; a ring's size is set by --outer-diameter"
-        )
-    if not internal and outer_diameter_mm is not None:
-        raise click.UsageError("--outer-diameter applies to a ring mate (--internal)")
-    if center_distance_mm is not None and (tooth["shift"] != 0.0 or mate_shift != 0.0):
-        raise click.UsageError("--center-distance chooses the shifts: give neither --shift nor --mate-shift")
-    pinion = build_spec(
-        profile=profile,
-        own=own,
-        tooth=tooth,
-        module_mm=module_mm,
-        teeth=teeth,
-        tolerance_mm=tolerance_mm,
-        curves=curves,
-        bore_mm=bore_mm,
-    )
-    pair: PairSpec = library(
-        lambda: pair_of(
-            pinion,
-            mate,
-            internal=internal,
-            backlash_mm=backlash_mm,
-            backlash_by=backlash_by,
-            mate_shift=mate_shift,
-            center_distance_mm=center_distance_mm,
-            mate_bore_mm=mate_bore_mm,
-            outer_diameter_mm=outer_diameter_mm,
-        ),
-        usage=True,
-    )
-    return pair
+#: The pair options that are not a pair's design: ``--rack`` draws another thing.
+_NOT_THE_PAIRS = ("rack", "rack_height_mm")
 
 
 def build_system_pair(
@@ -285,16 +223,30 @@ def build_system_pair(
     teeth: int,
     mate: int,
     backlash_mm: float | None,
+    backlash_by: str | None,
     tolerance_mm: float | None,
     curves: str,
     bore_mm: float | None,
     mate_bore_mm: float | None,
+    outer_diameter_mm: float | None = None,
 ) -> PairSpec:
-    """A pair of a system designed for its mate, from the pair options:
-    gearsvg.assembly.pair.build_profile_pair."""
+    """A pair of any tooth system from the pair options, as its contract designs it
+    (gearsvg.assembly.pair.build_profile_pair): the gear of ``teeth``, its own options
+    (``own``) and the shared ones it takes (``tooth``: the involute's shifts, ``internal``
+    for a ring mate, ``center_distance_mm``), driving its mate of ``mate`` teeth."""
     from gearsvg.assembly.pair import build_profile_pair
 
-    options = own_options(system, own, tooth)
+    internal = bool(tooth.get("internal"))
+    if internal and mate_bore_mm is not None:
+        raise click.UsageError(
+            "--mate-bore applies to an external mate; a ring's size is set by --outer-diameter"
+        )
+    if not internal and outer_diameter_mm is not None:
+        raise click.UsageError("--outer-diameter applies to a ring mate (--internal)")
+    shifts = (tooth.get("shift", 0.0), tooth.get("mate_shift", 0.0))
+    if tooth.get("center_distance_mm") is not None and shifts != (0.0, 0.0):
+        raise click.UsageError("--center-distance chooses the shifts: give neither --shift nor --mate-shift")
+    options = own_options(system, own, {k: v for k, v in tooth.items() if k not in _NOT_THE_PAIRS})
     pair: PairSpec = library(
         lambda: build_profile_pair(
             system.name,
@@ -302,11 +254,13 @@ def build_system_pair(
             teeth,
             mate,
             backlash_mm=backlash_mm,
+            backlash_by=backlash_by,
             **options,
             tolerance_mm=tolerance_mm,
             curves=curves,
             bore_mm=bore_mm,
             mate_bore_mm=mate_bore_mm,
+            outer_diameter_mm=outer_diameter_mm,
         ),
         usage=True,
     )

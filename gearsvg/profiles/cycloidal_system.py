@@ -63,6 +63,8 @@ class CycloidalSystem:
     )
     shared: frozenset[str] = frozenset()
     needs_mate = True
+    mesh_check = "rotation"
+    accuracy_report = "curves"
 
     def labels(self, spec: Any) -> dict[str, str]:
         return _LABELS
@@ -156,12 +158,13 @@ class CycloidalSystem:
         backlash_mm: float | None = None,
         tolerance_mm: float | None = None,
         curves: str = "cubic",
+        backlash_by: str | None = None,
         addendum_form: str | None = None,
         **options: Any,
     ) -> Mesh:
         """The gear with fewer teeth is the pinion (two of the same count are both wheels);
-        backlash the standard's, or ``backlash_mm`` shared, jt/2 each; the wheel's addendum
-        ``addendum_form``."""
+        backlash the standard's, or ``backlash_mm`` shared, jt/2 each (always by thinner teeth:
+        ``backlash_by`` is not the system's to choose); the wheel's addendum ``addendum_form``."""
         # Named by their roles; two wheels of one count by which of them drives.
         if teeth == mate_teeth:
             names = ("wheel", "driven wheel")

@@ -50,6 +50,8 @@ class InvoluteSystem:
     options: tuple[OptionDecl, ...] = ()
     shared = frozenset(TOOTH_OPTIONS)
     needs_mate = False
+    mesh_check = "line-of-action"
+    accuracy_report = "involute-flank"
 
     def spec(
         self,

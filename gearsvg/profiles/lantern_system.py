@@ -60,6 +60,8 @@ class LanternSystem:
     )
     shared: frozenset[str] = frozenset()
     needs_mate = True
+    mesh_check = "rotation"
+    accuracy_report = "curves"
 
     def labels(self, spec: Any) -> dict[str, str]:
         return _LABELS
@@ -162,9 +164,11 @@ class LanternSystem:
         backlash_mm: float | None = None,
         tolerance_mm: float | None = None,
         curves: str = "cubic",
+        backlash_by: str | None = None,
         **options: Any,
     ) -> Mesh:
-        """The wheel of ``teeth`` drives the lantern of ``mate_teeth`` pins."""
+        """The wheel of ``teeth`` drives the lantern of ``mate_teeth`` pins (its backlash always
+        by thinner teeth: ``backlash_by`` is not the system's to choose)."""
         common = dict(
             module_mm=module_mm, backlash_mm=backlash_mm, tolerance_mm=tolerance_mm, curves=curves, **options
         )

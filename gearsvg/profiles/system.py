@@ -18,7 +18,9 @@ if TYPE_CHECKING:
     from gearsvg.profiles.period import CurvePiece
 
 __all__ = [
+    "ACCURACY_REPORTS",
     "COMMON_LABELS",
+    "MESH_CHECKS",
     "MIN_CONTACT_RATIO",
     "TOOTH_OPTIONS",
     "Mesh",
@@ -138,6 +140,12 @@ class ToothSpec(Protocol):
     def circular_pitch_mm(self) -> float: ...
 
 
+#: The mesh checks a system may declare (:attr:`ToothSystem.mesh_check`).
+MESH_CHECKS = ("rotation", "line-of-action")
+
+#: The accuracy reports a system may declare (:attr:`ToothSystem.accuracy_report`).
+ACCURACY_REPORTS = ("curves", "involute-flank")
+
 #: Contact ratio below which a pair is flagged: under 1.2 a tooth pair hands over with little
 #: margin for errors of cutting and assembly; under 1 the teeth lose contact between pairs.
 MIN_CONTACT_RATIO = 1.2
@@ -182,10 +190,17 @@ class ToothSystem(Protocol):
     options: tuple[OptionDecl, ...]
     #: Which of :data:`TOOTH_OPTIONS` it takes too.
     shared: frozenset[str]
-    #: True: a gear is designed for its mate's teeth (``--mate`` is needed to draw one), and
-    #: its pairs are made by :meth:`pair` and checked by rotation.  False: a gear stands alone
-    #: (the involute) and its pairs are the involute's (gearsvg.assembly.involute_mesh).
+    #: True: a gear is designed for its mate's teeth (``--mate`` is needed to draw one, and a
+    #: pair's report says which gear drives).  False: a gear stands alone.
     needs_mate: bool
+    #: How its pairs are checked (one of :data:`MESH_CHECKS`): "rotation", the drawn outlines
+    #: turned through a pitch (any system); "line-of-action", which also reads the involute's
+    #: line of action (working pressure angle, interference, a ring's trimming).
+    mesh_check: str
+    #: What ``accuracy`` measures (one of :data:`ACCURACY_REPORTS`): "curves", the exact
+    #: curves :meth:`accuracy` returns against their segments (any system); "involute-flank",
+    #: the involute flank's closed-form deviation along its length (with ``--plot``).
+    accuracy_report: str
 
     def spec(
         self,
@@ -245,9 +260,12 @@ class ToothSystem(Protocol):
         backlash_mm: float | None = None,
         tolerance_mm: float | None = None,
         curves: str = "cubic",
+        backlash_by: str | None = None,
         **options: Any,
     ) -> Mesh:
-        """A pair: the gear of ``teeth`` drives its mate of ``mate_teeth``."""
+        """A pair: the gear of ``teeth`` drives its mate of ``mate_teeth``; ``backlash_by``
+        ("center" or "teeth") where the system can choose how the backlash is made, None: its
+        own way; ValueError for a system that draws no pairs."""
         ...
 
     def contact_ratio(self, mesh: Mesh) -> float:

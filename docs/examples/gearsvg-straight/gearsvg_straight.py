@@ -124,6 +124,8 @@ class StraightSystem:
     )
     shared = frozenset({"pressure_angle_deg"})
     needs_mate = False
+    mesh_check = "rotation"
+    accuracy_report = "curves"
 
     def spec(
         self,
