@@ -108,7 +108,9 @@ class CycloidalSystem:
     def holes(self, spec: CycloidalSpec, offset_mm: float = 0.0) -> tuple[Contour, ...]:
         return ()
 
-    def warnings(self, spec: CycloidalSpec, driving: bool | None = None) -> tuple[Notice, ...]:
+    def warnings(
+        self, spec: CycloidalSpec, driving: bool | None = None, name: str | None = None
+    ) -> tuple[Notice, ...]:
         from gearsvg.profiles.cycloid import cycloid_warnings
 
         return cycloid_warnings(spec, driving)

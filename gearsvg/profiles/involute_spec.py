@@ -25,7 +25,7 @@ from gearsvg.profiles.involute import FITS, inv
 from gearsvg.profiles.period import Diameters
 from gearsvg.profiles.rackcut import largest_rack_tip
 
-__all__ = ["EXTERNAL_PROPORTIONS", "INTERNAL_PROPORTIONS", "InvoluteSpec", "involute_teeth", "is_involute"]
+__all__ = ["EXTERNAL_PROPORTIONS", "INTERNAL_PROPORTIONS", "InvoluteSpec", "involute_teeth"]
 
 
 #: Root forms accepted by ``--root``.
@@ -273,12 +273,6 @@ class InvoluteSpec(Diameters):
         """
         width = self.space_width_mm if self.internal else self.tooth_thickness_mm
         return width / (2.0 * self.pitch_radius_mm) + inv(self.pressure_angle)
-
-
-def is_involute(tooth: object) -> bool:
-    """Whether ``tooth`` is an involute's spec (what the involute's own checks and reports,
-    outside the tooth-system contract, read)."""
-    return isinstance(tooth, InvoluteSpec)
 
 
 def involute_teeth(tooth: object) -> InvoluteSpec:

@@ -1,9 +1,10 @@
 """The involute tooth system as the registry holds it: its name, options and contract
 (gearsvg.profiles.system); the geometry is gearsvg.profiles.involute_tooth's, imported when first used.
 
-The involute is the one system whose gears stand alone: its pairs, racks and planetary sets
-(shifts, working pressure angle, line of action) are gearsvg.assembly.involute_mesh's, its accuracy
-report gearsvg.parts.involute_accuracy's and its warnings gearsvg.parts.checks'.
+Its gears stand alone.  Its pairs are designed by gearsvg.profiles.involute_pair (shifts,
+working pressure angle, line of action) and checked along the line of action by
+gearsvg.assembly.involute_mesh; its racks and planetary sets are gearsvg.assembly's, its accuracy
+report gearsvg.parts.involute_accuracy's and its warnings gearsvg.profiles.involute_checks'.
 """
 
 from __future__ import annotations
@@ -85,9 +86,14 @@ class InvoluteSystem:
     def holes(self, spec: InvoluteSpec, offset_mm: float = 0.0) -> tuple[Contour, ...]:
         return ()
 
-    def warnings(self, spec: InvoluteSpec, driving: bool | None = None) -> tuple[Notice, ...]:
-        """None here: the involute's warnings read the gear's body too (gearsvg.parts.checks)."""
-        return ()
+    def warnings(
+        self, spec: InvoluteSpec, driving: bool | None = None, name: str | None = None
+    ) -> tuple[Notice, ...]:
+        """Pointed teeth, undercut, the form above the pitch circle, a ring's tips inside its
+        base circle (gearsvg.profiles.involute_checks), the gear called ``name``."""
+        from gearsvg.profiles.involute_checks import tooth_warnings
+
+        return tuple(tooth_warnings(spec, name))
 
     def dimensions(self, spec: InvoluteSpec) -> dict[str, Value]:
         from gearsvg.profiles.involute_tooth import form_diameter_mm, root_form, tip_land_mm

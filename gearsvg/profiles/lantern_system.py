@@ -108,7 +108,9 @@ class LanternSystem:
 
         return lantern_disc_holes(spec, offset_mm) if isinstance(spec, LanternDisc) else ()
 
-    def warnings(self, spec: Lantern, driving: bool | None = None) -> tuple[Notice, ...]:
+    def warnings(
+        self, spec: Lantern, driving: bool | None = None, name: str | None = None
+    ) -> tuple[Notice, ...]:
         from gearsvg.profiles.lantern import LanternDisc, lantern_warnings
 
         return () if isinstance(spec, LanternDisc) else lantern_warnings(spec)

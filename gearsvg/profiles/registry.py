@@ -128,6 +128,7 @@ def profile_holes(spec: ToothSpec, offset_mm: float = 0.0) -> tuple[Contour, ...
     return system_of(spec).holes(spec, offset_mm)
 
 
-def warnings_of(spec: ToothSpec, driving: bool | None = None) -> tuple[Notice, ...]:
-    """What the tooth system's own rules say about this gear (the involute's are in parts)."""
-    return system_of(spec).warnings(spec, driving)
+def warnings_of(spec: ToothSpec, driving: bool | None = None, name: str | None = None) -> tuple[Notice, ...]:
+    """What the tooth system's own rules say about this gear, called ``name`` where its
+    messages name it."""
+    return system_of(spec).warnings(spec, driving, name)

@@ -225,9 +225,10 @@ class ToothSystem(Protocol):
         """Holes the teeth need themselves (a lantern's pin holes), CW, offset into the waste."""
         ...
 
-    def warnings(self, spec: Any, driving: bool | None = None) -> tuple[Notice, ...]:
+    def warnings(self, spec: Any, driving: bool | None = None, name: str | None = None) -> tuple[Notice, ...]:
         """What the system's own rules say about this gear (``driving``: in a pair, whether it
-        drives; None: alone)."""
+        drives; None: alone), in messages that call it ``name`` where they name it (None: the
+        system's own word, such as "gear"; a pair's report prefixes those that do not)."""
         ...
 
     def dimensions(self, spec: Any) -> dict[str, Value]:

@@ -150,7 +150,9 @@ class StraightSystem:
     def holes(self, spec: StraightSpec, offset_mm: float = 0.0) -> tuple[Any, ...]:
         return ()
 
-    def warnings(self, spec: StraightSpec, driving: bool | None = None) -> tuple[str, ...]:
+    def warnings(
+        self, spec: StraightSpec, driving: bool | None = None, name: str | None = None
+    ) -> tuple[str, ...]:
         return ("straight flanks are not conjugate: the ratio varies as the teeth turn",)
 
     def dimensions(self, spec: StraightSpec) -> dict[str, float | int | str]:
