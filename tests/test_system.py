@@ -231,3 +231,95 @@ def test_every_pair_warns_of_a_contact_ratio_under_one_alike(args: list[str], tm
     assert re.search(
         r"contact ratio 0\.\d{3} is below 1\.2; under 1 the teeth lose contact between pairs", result.stderr
     )
+
+
+@pytest.mark.parametrize("name", registry.PROFILES, ids=registry.PROFILES)
+def test_each_built_in_declares_its_checks(name: str) -> None:
+    from gearsvg.profiles.system import ACCURACY_REPORTS, MESH_CHECKS
+
+    system = registry.get(name)
+    assert system.mesh_check in MESH_CHECKS
+    assert system.accuracy_report in ACCURACY_REPORTS
+
+
+def test_nothing_asks_whether_a_system_is_the_involute() -> None:
+    """The commands and the assembly read the contract's declared members, not a test of which
+    system they hold."""
+    asks = re.compile(r"\b(the_involute|is_involute)\b|is get\(PROFILES\[0\]\)")
+    found = [
+        f"{path.relative_to(ROOT)}:{n}: {line.strip()}"
+        for path in sorted((ROOT / "gearsvg").rglob("*.py"))
+        for n, line in enumerate(path.read_text(encoding="utf-8").splitlines(), 1)
+        if asks.search(line)
+    ]
+    assert found == []
+
+
+@pytest.fixture
+def straight(monkeypatch: pytest.MonkeyPatch) -> object:
+    """The example package's straight-sided system (docs/examples/gearsvg-straight), given a
+    pair of its own and registered as if through its entry point: a stand-alone system that
+    is not the involute."""
+    monkeypatch.syspath_prepend(str(ROOT / "docs" / "examples" / "gearsvg-straight"))
+    import gearsvg_straight
+
+    from gearsvg.profiles.system import Mesh
+
+    class Paired(gearsvg_straight.StraightSystem):  # type: ignore[misc,name-defined]
+        def pair(self, *, module_mm: float, teeth: int, mate_teeth: int, **options: object) -> Mesh:
+            jt = 0.1 * module_mm
+            common = {"module_mm": module_mm, "backlash_mm": jt / 2.0}
+            driver = self.spec(teeth=teeth, **common)
+            driven = self.spec(teeth=mate_teeth, **common)
+            return Mesh(
+                driver, driven, ("driver", "follower"), jt, driver.pitch_radius_mm + driven.pitch_radius_mm
+            )
+
+        def contact_ratio(self, mesh: Mesh) -> float:
+            return 1.25
+
+    system = Paired()
+
+    class EntryPoint:
+        def load(self) -> object:
+            return system
+
+    monkeypatch.setattr(registry, "_entry_points", lambda: {"straight": EntryPoint()})
+    monkeypatch.setattr(registry, "_registered", lambda name: system)
+    return system
+
+
+def test_a_stand_alone_system_pairs_through_the_one_mesh_path(straight: object) -> None:
+    from gearsvg.assembly.pair import build_profile_pair, pair_dimensions, pair_report
+
+    pair = build_profile_pair("straight", 2.0, 20, 30)
+    assert pair.center_distance_mm == 50.0 and pair.names == ("driver", "follower")
+    rep = pair_report(pair)
+    assert rep.contact_ratio == 1.25
+    assert "driver: straight flanks are not conjugate: the ratio varies as the teeth turn" in rep.warnings
+    assert rep.collision_mm > 0.0  # straight flanks at 0.1·m of backlash: checked by rotation
+    assert pair_dimensions(pair, rep)["least_gap_mm"] == rep.least_gap_mm
+
+
+@pytest.mark.parametrize(
+    ("args", "says"),
+    [
+        (["pair", "--allow-collision", "-o", "{out}"], "Warning: driver: straight flanks are not conjugate"),
+        (["info"], "least gap through a pitch"),
+    ],
+    ids=["pair", "info-mate"],
+)
+def test_a_stand_alone_system_pairs_on_the_command_line(
+    straight: object, tmp_path: Path, args: list[str], says: str
+) -> None:
+    from click.testing import CliRunner
+
+    from gearsvg.cli import cli
+
+    line = [a.format(out=tmp_path / "p.svg") for a in args]
+    result = CliRunner().invoke(cli, [*line, "--profile", "straight", "-m", "2", "-z", "20", "--mate", "30"])
+    assert result.exit_code == 0, result.output
+    assert says in result.output
+    if args[0] == "pair":
+        # The two gears' outlines, closed, beside the axle marks.
+        assert (tmp_path / "p.svg").read_text(encoding="utf-8").count(' Z"') == 2

@@ -175,8 +175,8 @@ class StraightSystem:
     def label(self, spec: StraightSpec) -> str:
         return self.name
 
-    def accuracy(self, spec: StraightSpec, offset_mm: float = 0.0) -> None:
-        return None  # lines and arcs, exact: nothing to measure
+    def accuracy(self, spec: StraightSpec, offset_mm: float = 0.0) -> tuple[Any, ...]:
+        return ()  # lines and arcs, exact: nothing to measure
 
     def curve_tolerance_mm(self, spec: StraightSpec) -> float:
         return 0.0
