@@ -1,4 +1,5 @@
-"""The mesh check of a cycloidal or lantern pair: the drawn outlines turned through a pitch.
+"""The rotation mesh check (a tooth system's ``mesh_check`` "rotation": the cycloidal's, the
+lantern's, and any system's of its own): the drawn outlines turned through a pitch.
 
 Simpler than the involute's (gearsvg.assembly.involute_mesh.mesh_report, which has a line of action):
 the pair is set as drawn (gearsvg.assembly.pair.pair_placement), the driver turns through one
@@ -118,7 +119,7 @@ def rotation_overlap(pair: PairSpec, steps: int = 40) -> tuple[float, float]:
 def profile_mesh_report(
     pair: PairSpec, names: tuple[str, str] | None = None, sweep_steps_per_pitch: int = 40
 ) -> MeshReport:
-    """Centre distance, backlash and warnings of a cycloidal or lantern pair, checked by rotation."""
+    """Centre distance, backlash and warnings of a pair, checked by rotation."""
     names = names or pair.names
     # A pair's ratio and leaves warnings are the same for both gears: say them once, named
     # after the first gear that has them.
@@ -154,13 +155,13 @@ def profile_mesh_report(
 
 
 def contact_ratio_of(pair: PairSpec) -> float:
-    """A pair's contact ratio, as its tooth system gives it (for a cycloidal or lantern pair:
-    the wheel's arc of action, recess only, over the circular pitch, whichever drives)."""
+    """A pair's contact ratio, as its tooth system gives it (ToothSystem.contact_ratio; for a
+    cycloidal or lantern pair the wheel's arc of action, recess only, over the circular pitch)."""
     return pair.pinion.system.contact_ratio(pair.mesh)
 
 
 def profile_mesh_dimensions(pair: PairSpec, rep: MeshReport) -> dict[str, Value]:
-    """The mesh data ``gearsvg info --profile cycloidal|lantern --mate`` prints."""
+    """The mesh data ``gearsvg info --mate`` prints of a pair checked by rotation."""
     return {
         "mate_teeth": pair.mate.teeth,
         "center_distance_mm": rep.center_distance_mm,

@@ -37,7 +37,6 @@ from gearsvg.cli.options import (
 from gearsvg.cli.profile import ProfileCommand, build_spec, build_system_pair
 from gearsvg.cli.types import resolve_module
 from gearsvg.errors import GeometryError, Notice
-from gearsvg.profiles.registry import PROFILES
 
 if TYPE_CHECKING:
     from gearsvg.assembly.meshing import MeshReport, PairSpec
@@ -235,6 +234,7 @@ def report_mesh(
 
 def build_rack_pair(
     *,
+    profile: str,
     tooth: Mapping[str, Any],
     module_mm: float,
     teeth: int,
@@ -258,7 +258,8 @@ def build_rack_pair(
     in_mesh: bool = True,
 ) -> Callable[[Say], list[Part]]:
     """``pair --rack``, checked: a function that makes its parts, warning by its ``say`` like
-    ``pair``.  The pinion is an involute of ``tooth``; a rack of ``mate`` teeth is its mate."""
+    ``pair``.  The pinion is a gear of ``profile`` (a system that takes --rack) and ``tooth``;
+    a rack of ``mate`` teeth is its mate."""
     from gearsvg.assembly.rack_pair import make_rack_pair, rack_pair_parts, rack_report
 
     for flag, given in (
@@ -273,7 +274,7 @@ def build_rack_pair(
         if given:
             raise click.UsageError(f"{flag} does not apply to --rack")
     pinion = build_spec(
-        profile=PROFILES[0],
+        profile=profile,
         own={},
         tooth=tooth,
         module_mm=module_mm,
@@ -426,6 +427,7 @@ def pair(
     if rack:
         in_mesh = not (kerf_mm > 0.0 or out.sheet)
         rack_parts = build_rack_pair(
+            profile=system.name,
             tooth=tooth,
             module_mm=module,
             teeth=teeth,

@@ -39,10 +39,10 @@ def circle_contour(radius: float, center: Vec = ORIGIN, ccw: bool = True) -> Con
 
 def judged_as_drawn_by_default(spec: GearSpec) -> GearSpec:
     """The gear drawn the default way (two cubics per flank, within 0.03 µm/mm of the involute):
-    what mesh checks turn, so that a verdict (a collision, a gap) is the gear's and the same for
-    SVG and DXF at any tolerance, as the root choice is (gearsvg.profiles.involute_tooth.choose_root)."""
-    # A gear designed for its mate is judged as drawn (gearsvg.assembly.profile_mesh).
-    if spec.system.needs_mate or (spec.curves == "cubic" and spec.tolerance_mm is None):
+    what the involute's mesh checks turn (the rotation check turns each gear as drawn), so that
+    a verdict (a collision, a gap) is the gear's and the same for SVG and DXF at any tolerance,
+    as the root choice is (gearsvg.profiles.involute_tooth.choose_root)."""
+    if spec.curves == "cubic" and spec.tolerance_mm is None:
         return spec
     return spec.with_tooth(curves="cubic", tolerance_mm=None)
 
