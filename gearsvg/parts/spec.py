@@ -8,17 +8,20 @@ proportions are in gearsvg.profiles.involute_spec); the body is the bore, the hu
 from __future__ import annotations
 
 from dataclasses import dataclass, replace
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from gearsvg.errors import GeometryError
 from gearsvg.limits import check_range
 from gearsvg.numfmt import fmt_mm
 from gearsvg.parts.hub import HubSpec
-from gearsvg.profiles.involute_spec import InvoluteSpec, involute_teeth
-from gearsvg.profiles.registry import profile_of, system_of
+from gearsvg.profiles.involute_spec import involute_teeth
+from gearsvg.profiles.registry import PROFILES, get, profile_of, system_of
 from gearsvg.profiles.system import ToothSpec, ToothSystem
 
-__all__ = ["BODY_FIELDS", "GearSpec", "GeometryError", "HubSpec", "InvoluteSpec"]
+if TYPE_CHECKING:
+    from gearsvg.profiles.involute_spec import InvoluteSpec
+
+__all__ = ["BODY_FIELDS", "GearSpec", "GeometryError", "HubSpec"]
 
 
 #: The gear body's own fields: everything of a GearSpec that is not its teeth.
@@ -30,8 +33,9 @@ class GearSpec:
     """One gear: its teeth (``tooth``, any tooth system's frozen spec) and its body (bore, hub
     and holes, a ring's rim), each value held once.
 
-    ``GearSpec(module_mm=3, teeth=17, pressure_angle_deg=25, bore_mm=8)`` makes an involute
-    gear: the teeth's keywords are InvoluteSpec's, the body's :data:`BODY_FIELDS`.  Another
+    ``GearSpec(module_mm=3, teeth=17, pressure_angle_deg=25, bore_mm=8)`` makes a gear of the
+    default tooth system (gearsvg.profiles.registry.PROFILES[0], the involute): the teeth's
+    keywords are its spec's, the body's :data:`BODY_FIELDS`.  Another
     tooth system's gear is :meth:`of` its spec.  ``dataclasses.replace`` with a tooth field
     (``shift``) replaces it in the teeth, so that what is held is what is drawn; a field the
     teeth do not have is refused.
@@ -59,7 +63,8 @@ class GearSpec:
         if tooth is None:
             if module_mm is None or teeth is None:
                 raise TypeError("GearSpec needs module_mm and teeth (an involute), or GearSpec.of(teeth)")
-            tooth = InvoluteSpec(module_mm, teeth, **tooth_fields)
+            # The default tooth system's (the involute's) spec, by its own keywords.
+            tooth = get(PROFILES[0]).spec(module_mm=module_mm, teeth=teeth, **tooth_fields)
         else:
             if module_mm is not None:
                 tooth_fields["module_mm"] = module_mm
