@@ -468,8 +468,8 @@ def tooth_period(spec: InvoluteSpec, offset_mm: float = 0.0) -> ToothPeriod:
     ``offset_mm`` (d ≥ 0, half the kerf) moves the contour into the waste: outwards for an
     external gear, into the ring's space for a ring.
 
-    Periods are kept (a few dozen, by spec with its root form resolved): choosing an "auto"
-    root builds both forms, and the chosen one is then not built again.
+    Periods are kept (a few dozen, by spec with its root form resolved): where choosing an
+    "auto" root has to build both forms (:func:`choose_root`), the chosen one is not built again.
     """
     form = root_form(spec)
     if spec.root != form:
