@@ -104,3 +104,19 @@ def test_info_reports_the_backlash_that_pair_draws(args: list[str], backlash: st
 def test_infos_backlash_default_says_what_a_gear_alone_gets() -> None:
     r = run("info", "--help")
     assert "0 alone, as gear draws it; with --mate 0.04·m" in " ".join(r.out.split())
+
+
+@pytest.mark.parametrize(
+    ("command", "extra"),
+    [("info", []), ("pair", ["--backlash", "0.1", "-o", "-"])],
+    ids=["info", "pair"],
+)
+def test_a_wheel_driven_by_an_equal_wheel_is_not_said_to_be_driven_by_a_pinion(
+    command: str, extra: list[str]
+) -> None:
+    """Two cycloidal wheels of one count: the driver is named a wheel in the warning too."""
+    r = run(command, "--profile", "cycloidal", "-m", "0.5", "-z", "12", "--mate", "12", *extra)
+    driven = [line for line in r.err.splitlines() if "wheel is driven by" in line]
+    assert driven, r.err
+    assert all("pinion" not in line.split("driven by", 1)[1].split(":")[0] for line in driven), driven
+    assert any("driven by an equal 12-tooth wheel" in line for line in driven), driven

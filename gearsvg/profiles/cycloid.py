@@ -471,13 +471,15 @@ def cycloid_warnings(spec: CycloidalSpec, driving: bool | None = None) -> tuple[
             )
         )
     if spec.role == "wheel" and driving is False:
-        out.append(
-            Notice(
-                "wheel-driven",
-                f"the {spec.teeth}-tooth wheel is driven by its {spec.leaves}-leaf pinion: BS 978-2 wheels "
-                "drive, and the ratio is not constant the other way",
-            )
+        # Two wheels of one count: the driver is a wheel too, not a pinion.
+        why = (
+            f"an equal {spec.mate_teeth}-tooth wheel: BS 978-2 wheels drive pinions, and its tables "
+            "hold no pair of two wheels"
+            if spec.mate_teeth == spec.teeth
+            else f"its {spec.leaves}-leaf pinion: BS 978-2 wheels drive, and the ratio is not constant "
+            "the other way"
         )
+        out.append(Notice("wheel-driven", f"the {spec.teeth}-tooth wheel is driven by {why}"))
     if not lo <= spec.leaves <= hi:
         out.append(
             Notice(
