@@ -331,3 +331,35 @@ def test_a_collision_with_no_tooth_form_at_fault_gives_its_fix_first(tmp_path: P
     assert r.err.rstrip().endswith("; raise --backlash, or give --allow-collision to draw them anyway"), r.err
     r = run(*args, "--backlash", "0.1", "-o", str(out))
     assert r.code == 0 and out.exists(), r.err
+
+
+@pytest.mark.parametrize(
+    ("suffix", "code"),
+    [(".svg", 0), (".dxf", 1)],
+    ids=["svg-cubics-within-the-rule", "dxf-biarcs-overlap"],
+)
+def test_a_lantern_pair_without_backlash_is_judged_as_every_pair_laid_apart(
+    suffix: str, code: int, tmp_path: Path
+) -> None:
+    """No backlash: the pins touch both flanks; the collision rule judges the file's own curves
+    (as the README says), as it does an involute pair laid out on a sheet."""
+    out = tmp_path / f"l{suffix}"
+    r = run(
+        "pair",
+        "--profile",
+        "lantern",
+        "-m",
+        "1",
+        "-z",
+        "40",
+        "--mate",
+        "8",
+        "--backlash",
+        "0",
+        "-o",
+        str(out),
+    )
+    assert r.code == code, r.err
+    assert out.exists() == (code == 0)
+    if code:
+        assert "collide" in r.err and "--backlash" in r.err
