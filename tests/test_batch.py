@@ -576,10 +576,10 @@ def test_an_entry_refused_as_it_is_drawn_keeps_the_advice_its_command_can_follow
 
 
 def test_a_count_among_a_few_is_a_toml_number(tmp_path: Path) -> None:
-    """plates = 2, as the command line's --plates 2: the same bytes."""
-    keys = 'module = 1\nteeth = 40\nmate = 8\nprofile = "lantern"\nplates = 2\n'
+    """plates = 2 (the lantern's two discs), as the command line's --plates 2: the same bytes."""
+    keys = 'module = 1\nteeth = 8\nmate = 40\nprofile = "lantern"\nplates = 2\n'
     write_toml(tmp_path, f'[[gear]]\noutput = "b.svg"\n{keys}')
     code, _, err, _ = run("batch", "parts.toml", cwd=tmp_path)
     assert code == 0, err
-    args = ("gear", "-m", "1", "-z", "40", "--mate", "8", "--profile", "lantern", "--plates", "2")
+    args = ("gear", "-m", "1", "-z", "8", "--mate", "40", "--profile", "lantern", "--plates", "2")
     assert (tmp_path / "b.svg").read_bytes() == cli_bytes(*args)

@@ -26,7 +26,8 @@ unknown key is answered with the nearest one (``m``: did you mean ``module``?).
 
 Everything is checked before anything is written: the file's size and entry count, unknown
 tables and keys, wrong types, values out of range, missing keys, outputs written twice (as the
-same file, after the paths are normalised), and each command's own checks of its options.
+same file, after the paths are normalised), a key that would do nothing (gearsvg.cli.inert: a
+key the table holds is given, whatever its value), and each command's own checks of its options.
 Any of these is an error naming the entry and the key, and the exit status is 2.  Then each
 entry is drawn and written atomically; an entry whose geometry cannot be built is reported by
 its name and reason, the others are still written, and the exit status is 1.
@@ -45,6 +46,7 @@ import click
 
 from gearsvg.cli.draw import COMMANDS as DRAWING
 from gearsvg.cli.drive import cycloidal_drive
+from gearsvg.cli.inert import refuse_inert
 from gearsvg.cli.jobs import Job, write_output
 from gearsvg.cli.options import option
 from gearsvg.cli.profile import ProfileCommand
@@ -340,6 +342,11 @@ def _prepare(
                 outputs[same] = entry.label
     if errors:
         return errors, None
+    try:
+        # A key the table holds is given, whatever its value (as an option on the command line).
+        refuse_inert(command.name or entry.kind, params, {k for k in entry.table if k in keys})
+    except click.UsageError as e:
+        return [f"{entry.label}: {_message(e, keys)}"], None
     assert command.callback is not None
     given = command.callback_keywords(ctx, params) if isinstance(command, ProfileCommand) else params
     try:

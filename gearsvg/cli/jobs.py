@@ -20,6 +20,7 @@ from typing import TYPE_CHECKING, Any
 
 import click
 
+from gearsvg.cli.inert import InertChecked
 from gearsvg.errors import GeometryError, Notice
 from gearsvg.limits import MM_PER_INCH
 
@@ -219,8 +220,9 @@ class Job:
         write_output(self.data(), self.out.path)
 
 
-class DrawingCommand(click.Command):
-    """A command whose callback returns a :class:`Job`, which the command then runs."""
+class DrawingCommand(InertChecked):
+    """A command whose callback returns a :class:`Job`, which the command then runs (an option
+    that would do nothing refused first: gearsvg.cli.inert)."""
 
     def invoke(self, ctx: click.Context) -> Any:
         job = super().invoke(ctx)
