@@ -123,3 +123,76 @@ def test_every_option_a_message_names_is_one_the_command_has(
     assert said <= _command_options(argv[0]), said
     if named is not None:
         assert named in said, r.err
+
+
+DRIVE = [
+    "cycloidal-drive",
+    "--pins",
+    "11",
+    "--pin-diameter",
+    "5",
+    "--pin-circle",
+    "60",
+    "--eccentricity",
+    "1.5",
+]
+
+
+@pytest.mark.parametrize(
+    ("command", "colours"),
+    [
+        (["gear", "-m", "2", "-z", "20", "--marks"], ["--stroke", "red", "--mark-color", "red"]),
+        (["gear", "-m", "2", "-z", "20", "--marks"], ["--stroke", "red", "--mark-color", "#f00"]),
+        (["gear", "-m", "2", "-z", "20", "--marks"], ["--stroke", "#FF0000", "--mark-color", "Red"]),
+        (["gear", "-m", "2", "-z", "20", "--marks"], ["--stroke", "blue"]),
+        (["pair", "-m", "2", "-z", "20", "--mate", "40"], ["--stroke", "red", "--mark-color", "#ff0000"]),
+        (["pair", "-m", "2", "-z", "20", "--mate", "40", "--animate"], ["--stroke", "#00f"]),
+        (["planetary", "-m", "1", "--sun", "20", "--ring", "60", "--planets", "4"], ["--stroke", "blue"]),
+        (["rack", "-m", "2", "--teeth", "5", "--marks"], ["--stroke", "grey", "--mark-color", "gray"]),
+        ([*DRIVE, "--marks"], ["--stroke", "aqua", "--mark-color", "cyan"]),
+    ],
+    ids=[
+        "gear-same-name",
+        "gear-short-hex",
+        "gear-long-hex-and-capitals",
+        "gear-the-default-mark-colour",
+        "pair-axle-crosses",
+        "pair-preview",
+        "planetary-carrier-marks",
+        "rack-grey-gray",
+        "drive-aqua-cyan",
+    ],
+)
+def test_marks_in_the_cut_colour_are_refused(command: list[str], colours: list[str], tmp_path: Path) -> None:
+    """A laser that sorts by colour would cut the marks: refused, however the colours are spelt."""
+    out = tmp_path / "x.svg"
+    r = run(*command, *colours, "-o", str(out))
+    assert r.code == 2, r.err
+    (line,) = r.err.strip().splitlines()
+    assert line.startswith("Error: --mark-color ") and "is the colour of what is cut (--stroke " in line
+    assert not out.exists()
+
+
+@pytest.mark.parametrize(
+    "args",
+    [
+        ["gear", "-m", "2", "-z", "20", "--stroke", "blue"],
+        ["gear", "-m", "2", "-z", "20", "--marks", "--stroke", "red", "--mark-color", "#f01"],
+    ],
+    ids=["no-marks-drawn", "another-colour"],
+)
+def test_a_stroke_apart_from_the_marks_is_taken(args: list[str]) -> None:
+    r = run(*args, "-o", "-")
+    assert r.code == 0, r.err
+
+
+def test_a_batch_entry_with_marks_in_the_cut_colour_is_refused(tmp_path: Path) -> None:
+    (tmp_path / "parts.toml").write_text(
+        '[[gear]]\noutput = "g.svg"\nmodule = 2\nteeth = 20\nmarks = true\n'
+        'stroke = "red"\nmark-color = "#F00"\n',
+        encoding="utf-8",
+    )
+    r = run("batch", "parts.toml", cwd=tmp_path)
+    assert r.code == 2, r.err
+    assert "gear[1]: mark-color #F00 is the colour of what is cut (stroke red)" in r.err, r.err
+    assert not (tmp_path / "g.svg").exists()

@@ -145,6 +145,7 @@ def gear(
         units=units,
         sheet=sheet,
         margin=margin,
+        marked=marks,
     )
     own = {**system_options, "plates": plates}
     tooth = involute_options(

@@ -194,6 +194,7 @@ def cycloidal_drive(
         units=units,
         sheet=sheet,
         margin=margin,
+        marked=marks,
     )
     check_animate(out, animate)
     if animate and part != "all":

@@ -48,7 +48,9 @@ class Output:
         units: str,
         sheet: tuple[float, float] | None,
         margin: float | None,
+        marked: bool = True,
     ) -> None:
+        """``marked``: whether the drawing may hold marks (not cut), drawn in ``mark_color``."""
         self.path = output
         self.kind = output_format(output, fmt_opt)
         if self.kind == "svg":
@@ -56,6 +58,8 @@ class Output:
             import_on_a_fresh_stack("svgwrite")
             check_colour(stroke, "--stroke")
             check_colour(mark_color, "--mark-color")
+            if marked:
+                check_marks_apart(stroke, mark_color)
         if dxf_version == "R12" and dxf_curves == "spline":
             raise click.UsageError(
                 "--dxf-curves spline needs --dxf-version R2000 or R2010: R12 has no SPLINE"
@@ -340,6 +344,18 @@ def check_colour(colour: str, option: str) -> None:
         raise click.BadParameter(
             f"{colour!r} is not a colour (allowed: #rgb, #rrggbb or an SVG colour name)",
             param_hint=f"'{option}'",
+        )
+
+
+def check_marks_apart(stroke: str, mark_color: str) -> None:
+    """Usage error where the marks would be drawn in the cut's colour, however either is spelt
+    (``red``, ``#f00``, ``#FF0000``): a laser that sorts by colour would cut them."""
+    from gearsvg.writers.colours import rgb
+
+    if rgb(stroke) == rgb(mark_color):
+        raise click.UsageError(
+            f"--mark-color {mark_color} is the colour of what is cut (--stroke {stroke}): a laser "
+            "that sorts by colour would cut the marks; give them another colour"
         )
 
 

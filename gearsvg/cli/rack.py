@@ -100,6 +100,7 @@ def rack(
         units=units,
         sheet=sheet,
         margin=margin,
+        marked=marks,
     )
     # A rack is straight lines and exact arcs: nothing to fit (--fit), at any tolerance.
     m = module
