@@ -129,3 +129,67 @@ def test_every_role_ends_cleanly(tmp_path: Path, args: list[str]) -> None:
     assert "internal error" not in r.err and "Traceback" not in r.err
     if r.code:
         assert len(r.err.strip().splitlines()) == 1
+
+
+CYCLOIDAL_WHEEL = ["gear", "--profile", "cycloidal", "-m", "1", "-z", "60", "--mate", "8"]
+
+
+@pytest.mark.parametrize(
+    ("args", "message"),
+    [
+        (
+            [*CYCLOIDAL_WHEEL, "--fit", "minimax"],
+            "--fit applies to involute gears, not to --profile cycloidal",
+        ),
+        (
+            [*CYCLOIDAL_WHEEL, "-a", "20"],
+            "--pressure-angle applies to involute gears, not to --profile cycloidal",
+        ),
+        (
+            [*CYCLOIDAL_WHEEL, "--root", "auto"],
+            "--root applies to involute gears, not to --profile cycloidal",
+        ),
+        (["gear", "-m", "1", "-z", "20", "--plates", "1"], "--plates applies to --profile lantern"),
+        (
+            ["pair", "-m", "1", "-z", "20", "--mate", "30", "--plates", "1"],
+            "--plates applies to --profile lantern",
+        ),
+    ],
+    ids=[
+        "fit-cycloidal",
+        "pressure-angle-cycloidal",
+        "root-cycloidal",
+        "plates-involute-gear",
+        "plates-involute-pair",
+    ],
+)
+def test_another_systems_option_at_its_default_value_is_refused_too(
+    tmp_path: Path, args: list[str], message: str
+) -> None:
+    """Given is given, whatever its value: it would do nothing all the same."""
+    r = run(*args, "-o", "x.svg", cwd=tmp_path)
+    assert r.code == 2, r.err
+    assert message in r.err and len(r.err.strip().splitlines()) == 1
+    assert list(tmp_path.iterdir()) == []
+
+
+@pytest.mark.parametrize(
+    ("keys", "message"),
+    [
+        (
+            'profile = "cycloidal"\nteeth = 60\nmate = 8\nfit = "minimax"\n',
+            "--fit applies to involute gears, not to --profile cycloidal",
+        ),
+        ("teeth = 20\nplates = 1\n", "--plates applies to --profile lantern"),
+    ],
+    ids=["fit-cycloidal", "plates-involute"],
+)
+def test_a_batch_key_of_another_system_at_its_default_value_is_refused(
+    tmp_path: Path, keys: str, message: str
+) -> None:
+    """A key the table holds is given, whatever its value (messages name keys, not options)."""
+    (tmp_path / "parts.toml").write_text(f'[[gear]]\noutput = "g.svg"\nmodule = 1\n{keys}', encoding="utf-8")
+    r = run("batch", "parts.toml", cwd=tmp_path)
+    assert r.code == 2, r.err
+    assert f"gear[1]: {message.replace('--', '')}" in r.err, r.err
+    assert not (tmp_path / "g.svg").exists()

@@ -43,10 +43,11 @@ from collections.abc import Mapping
 from typing import Any, NamedTuple
 
 import click
+from click.core import ParameterSource
 
 from gearsvg.cli.draw import COMMANDS as DRAWING
 from gearsvg.cli.drive import cycloidal_drive
-from gearsvg.cli.inert import refuse_inert
+from gearsvg.cli.inert import given_options, refuse_inert
 from gearsvg.cli.jobs import Job, write_output
 from gearsvg.cli.options import option
 from gearsvg.cli.profile import ProfileCommand
@@ -342,9 +343,12 @@ def _prepare(
                 outputs[same] = entry.label
     if errors:
         return errors, None
+    # A key the table holds is given, whatever its value, as an option on the command line is.
+    for key in entry.table:
+        if key in keys:
+            ctx.set_parameter_source(keys[key].name or key, ParameterSource.COMMANDLINE)
     try:
-        # A key the table holds is given, whatever its value (as an option on the command line).
-        refuse_inert(command.name or entry.kind, params, {k for k in entry.table if k in keys})
+        refuse_inert(command.name or entry.kind, params, given_options(ctx))
     except click.UsageError as e:
         return [f"{entry.label}: {_message(e, keys)}"], None
     assert command.callback is not None

@@ -14,7 +14,7 @@ from typing import TYPE_CHECKING, Any
 
 import click
 
-from gearsvg.cli.inert import InertChecked
+from gearsvg.cli.inert import InertChecked, given_options
 from gearsvg.cli.jobs import library
 from gearsvg.cli.options import system_option
 from gearsvg.profiles.registry import PROFILES, declared_options, get
@@ -89,12 +89,15 @@ def take_profile(profile: str, own: Mapping[str, Any], tooth: Mapping[str, Any])
     the involute's tooth options it does not take (``tooth``: those the command takes)."""
     system = system_named(profile)
     mine = {d.keyword for d in system.options}
+    # Given (gearsvg.cli.inert.given_options), its default value too, or not at its default.
+    ctx = click.get_current_context(silent=True)
+    given = given_options(ctx) if ctx is not None else frozenset()
     for decl, systems in declared_options().values():
         key = decl.keyword
-        if key not in mine and key in own and own[key] != decl.default:
+        if key not in mine and key in own and (own[key] != decl.default or decl.name in given):
             raise click.UsageError(f"--{decl.name} applies to --profile {' or '.join(systems)}")
     for key, (default, flag) in INVOLUTE_ONLY.items():
-        if key not in system.shared and key in tooth and tooth[key] != default:
+        if key not in system.shared and key in tooth and (tooth[key] != default or flag[2:] in given):
             raise click.UsageError(f"{flag} applies to involute gears, not to --profile {system.name}")
     return system
 
