@@ -14,6 +14,7 @@ from typing import TYPE_CHECKING, Any
 
 import click
 
+from gearsvg.cli.inert import InertChecked, given_options
 from gearsvg.cli.jobs import library
 from gearsvg.cli.options import system_option
 from gearsvg.profiles.registry import PROFILES, declared_options, get
@@ -88,12 +89,15 @@ def take_profile(profile: str, own: Mapping[str, Any], tooth: Mapping[str, Any])
     the involute's tooth options it does not take (``tooth``: those the command takes)."""
     system = system_named(profile)
     mine = {d.keyword for d in system.options}
+    # Given (gearsvg.cli.inert.given_options), its default value too, or not at its default.
+    ctx = click.get_current_context(silent=True)
+    given = given_options(ctx) if ctx is not None else frozenset()
     for decl, systems in declared_options().values():
         key = decl.keyword
-        if key not in mine and key in own and own[key] != decl.default:
+        if key not in mine and key in own and (own[key] != decl.default or decl.name in given):
             raise click.UsageError(f"--{decl.name} applies to --profile {' or '.join(systems)}")
     for key, (default, flag) in INVOLUTE_ONLY.items():
-        if key not in system.shared and key in tooth and tooth[key] != default:
+        if key not in system.shared and key in tooth and (tooth[key] != default or flag[2:] in given):
             raise click.UsageError(f"{flag} applies to involute gears, not to --profile {system.name}")
     return system
 
@@ -133,7 +137,8 @@ def build_gear(
     hub: HubSpec | None = None,
 ) -> GearSpec:
     """The gear of ``system`` that a command draws, designed for a mate of ``mate`` teeth where
-    the system needs one: its teeth from the system's spec (a backlash of 0: the standard's),
+    the system needs one: its teeth from the system's spec (a backlash of None: the system's
+    own, the standard's; 0: none, as a pair and info have it),
     its body from the bore, the hub and, where the system takes it, a ring's outer diameter.
     A shift of ``auto`` is the least shift without undercut (gearsvg.profiles.rackcut.auto_shift)."""
     from gearsvg.parts.spec import GearSpec
@@ -156,7 +161,7 @@ def build_gear(
             module_mm=module_mm,
             teeth=teeth,
             mate_teeth=mate,
-            backlash_mm=backlash_mm or None,
+            backlash_mm=backlash_mm,
             tolerance_mm=tolerance_mm,
             curves=curves,
             **options,
@@ -288,7 +293,7 @@ def profile_named(args: list[str]) -> str | None:
     return found
 
 
-class ProfileCommand(click.Command):
+class ProfileCommand(InertChecked):
     """A command that takes --profile.  Its callback receives the tooth systems' own options
     (each spec's, :class:`OptionDecl` with ``spec``) as one mapping, ``system_options``, by
     their keywords; the drawing's (``plates``) and every other option by their own keywords.
