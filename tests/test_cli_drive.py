@@ -225,3 +225,67 @@ def test_a_drive_just_inside_each_limit_is_written(tmp_path: Path, args: tuple[s
     r = run("cycloidal-drive", *DRIVE, *args, "-o", str(out))
     assert r.code == 0, r.err
     assert out.stat().st_size > 1000
+
+
+# --------------------------------------------------------------------------- degenerate eccentricity
+
+
+@pytest.mark.parametrize(
+    ("args", "message"),
+    [
+        pytest.param(
+            ("--eccentricity", "1e-300"),
+            "eccentricity 1e-300 mm makes lobes 2e-300 mm deep, which 5 decimals cannot hold: rounding "
+            "moves each point by up to 7.07e-06 mm, and the disc would be written as a circle; "
+            "eccentricity must be more than 7.07e-06 mm; raise eccentricity or precision",
+            id="1e-300",
+        ),
+        pytest.param(("--eccentricity", "1e-9"), "lobes 2e-09 mm deep, which 5 decimals", id="1e-9"),
+        pytest.param(("--eccentricity", "7e-6"), "more than 7.07e-06 mm", id="just-under-the-rounding"),
+        pytest.param(
+            ("--eccentricity", "1e-9", "--precision", "8"), "which 8 decimals cannot hold", id="precision-8"
+        ),
+    ],
+)
+def test_an_eccentricity_the_file_cannot_hold_is_refused(
+    tmp_path: Path, args: tuple[str, ...], message: str
+) -> None:
+    out = tmp_path / "drive.svg"
+    r = run("cycloidal-drive", *DRIVE, *args, "--part", "disc", "-o", str(out))
+    assert r.code == 1, r.err
+    assert message in r.err and r.err.startswith("Error: ")
+    assert len(r.err.strip().splitlines()) == 1
+    assert not out.exists()
+
+
+PRESSURE_WARNING = "the disc's least pressure angle is 83.7326°, above 70°: even its best contact turns it"
+
+
+@pytest.mark.parametrize(
+    ("args", "message"),
+    [
+        pytest.param(("--eccentricity", "0.3"), PRESSURE_WARNING, id="e-0.3"),
+        pytest.param(
+            ("--eccentricity", "1e-9", "--precision", "12"),
+            "the disc's least pressure angle is 90°",
+            id="e-1e-9-held",
+        ),
+    ],
+)
+def test_a_drive_that_carries_little_torque_is_warned_about(
+    tmp_path: Path, args: tuple[str, ...], message: str
+) -> None:
+    out = tmp_path / "drive.svg"
+    r = run("cycloidal-drive", *DRIVE, *args, "--part", "disc", "-o", str(out))
+    assert r.code == 0, r.err
+    assert f"Warning: {message}" in r.err and "raise eccentricity to 0.9343 mm or more" in r.err
+    assert out.stat().st_size > 1000
+
+
+def test_info_warns_about_the_pressure_angle() -> None:
+    r = run("info", *DRIVE, "--eccentricity", "0.3")
+    assert r.code == 0 and f"Warning: {PRESSURE_WARNING}" in r.err, r.err
+    doc = json.loads(run("info", *DRIVE, "--eccentricity", "0.3", "--json").out)
+    assert doc["warnings"][0].startswith(PRESSURE_WARNING)
+    ok = run("info", *DRIVE, "--json")
+    assert ok.err == "" and json.loads(ok.out)["warnings"] == []

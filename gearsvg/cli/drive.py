@@ -14,7 +14,7 @@ from typing import TYPE_CHECKING, Any, TypeVar
 import click
 from click.core import ParameterSource
 
-from gearsvg.cli.jobs import DrawingCommand, Job, Output, Say, check_animate, library
+from gearsvg.cli.jobs import DrawingCommand, Job, Output, Say, check_animate, library, warn
 from gearsvg.cli.options import (
     DRIVE_INFO_OPTIONS,
     OPTIONS,
@@ -207,6 +207,8 @@ def cycloidal_drive(
         tolerance_mm=out.tolerance_mm,
         curves=out.curves,
     )
+    # A disc whose lobes the written decimals cannot hold is refused before the rest is built.
+    library(lambda: _written_eccentricity(disc, out.precision))
     spec = build_drive(
         disc,
         discs=discs,
@@ -223,14 +225,27 @@ def cycloidal_drive(
         output_bore_mm=output_bore_mm,
     )
 
-    def make(_: Say) -> bytes:
+    def make(say: Say) -> bytes:
         from gearsvg.assembly.drive import drive_motion, drive_selection
+        from gearsvg.parts.drive import drive_warnings
+
+        say(drive_warnings(spec))
 
         if animate:
             return out.encode_animation(library(lambda: drive_motion(spec, rpm, marks)))
         return out.encode(library(lambda: drive_selection(spec, part, kerf_mm, marks)))
 
     return Job(out, make)
+
+
+def _written_eccentricity(disc: DiscSpec, decimals: int) -> None:
+    """GeometryError where ``decimals`` cannot hold the disc's lobes
+    (gearsvg.profiles.disc.eccentricity_refusal)."""
+    from gearsvg.profiles.disc import eccentricity_refusal
+
+    refusal = eccentricity_refusal(disc, decimals)
+    if refusal is not None:
+        raise refusal
 
 
 # --------------------------------------------------------------------------- info --pins
@@ -256,18 +271,20 @@ def drive_info(disc: DiscSpec, as_json: bool) -> None:
     """Print the drive's report: a table, or JSON whose keys carry their units."""
     import json
 
-    from gearsvg.profiles.disc import drive_report
+    from gearsvg.profiles.disc import drive_report, pressure_angle_warning
 
     rep = drive_report(disc)._asdict()
+    warnings = pressure_angle_warning(disc)
     if as_json:
         doc = {k: quantize(v, 6) if isinstance(v, float) else v for k, v in rep.items()}
-        click.echo(json.dumps(doc, indent=2))
+        click.echo(json.dumps({**doc, "warnings": warnings}, indent=2))
         return
     width = max(len(label) for label in DRIVE_LABELS.values())
     for key, v in rep.items():
         unit = next((u for suffix, u in UNITS.items() if key.endswith(suffix)), "")
         shown = "none" if v is None else (fmt(v, 4) + unit if isinstance(v, float) else str(v))
         click.echo(f"{DRIVE_LABELS[key]:<{width}}  {shown}")
+    warn(warnings)
 
 
 def _given(ctx: click.Context, name: str) -> bool:

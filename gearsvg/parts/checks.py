@@ -7,7 +7,8 @@ Each returns the lines to print (empty when all is well), with the numbers that 
   x_min = max(ha, h_aP − ρ(1 − sin φ)) − z·sin²φ/2 (negative for large z);
 - :func:`form_warning`: the involute starts above the pitch circle, so contact never reaches it;
 - :func:`ring_tip_warning`: a ring's tips inside its base circle, where no involute exists;
-- :func:`web_warnings`: material thinner than MIN_WEB_PER_MODULE·m between two cuts.
+- :func:`web_warnings`: material thinner than MIN_WEB_PER_MODULE·m between two cuts (the one web
+  rule, gearsvg.parts.webs; under LEAST_WEB_MM gearsvg.parts.gear.gear_part refuses the gear).
 
 :func:`gear_warnings` is all of them for one gear (for a cycloidal or lantern gear, its tooth
 system's own and the webs); `pair`, `planetary`, `rack`, `gear`,
@@ -21,6 +22,7 @@ import math
 from gearsvg.errors import Notice
 from gearsvg.numfmt import fmt_mm
 from gearsvg.parts.spec import GearSpec
+from gearsvg.parts.webs import SAFE_WEB_PER_MODULE, gear_web_rule
 from gearsvg.profiles.involute_spec import is_involute
 from gearsvg.profiles.involute_tooth import root_form, tip_land_mm, tooth_period
 from gearsvg.profiles.rackcut import least_undercut_free_shift
@@ -41,9 +43,9 @@ __all__ = [
 #: chips on a laser-cut gear, and the usual design minimum (0.25·m) is about there.
 POINTED_TIP_LAND = 0.2
 
-#: Material between two cuts thinner than this × m is warned about: a laser's heat and kerf
-#: (0.1–0.3 mm) eat a web that thin, and it breaks under the load the teeth carry.
-MIN_WEB_PER_MODULE = 0.5
+#: Material between two cuts thinner than this × m is warned about (the one web rule's safe
+#: web, gearsvg.parts.webs.SAFE_WEB_PER_MODULE, which gives the reason).
+MIN_WEB_PER_MODULE = SAFE_WEB_PER_MODULE
 
 #: How far (× m) a shift may fall short of the least undercut-free one before the undercut
 #: warning speaks: a shortfall of 0.01 cuts a few micrometres per mm of module off the flank's
@@ -125,31 +127,9 @@ def ring_tip_warning(spec: GearSpec, name: str = "ring") -> list[Notice]:
 
 def web_warnings(spec: GearSpec, name: str = "gear") -> list[Notice]:
     """Webs under MIN_WEB_PER_MODULE·m: bore (keyway floor included) to root, holes to bore,
-    holes to root, and hole to hole on the bolt circle (c·sin(π/n) − d)."""
-    hub = spec.hub_holes
-    least = MIN_WEB_PER_MODULE * spec.module_mm
-    rf = spec.root_radius_mm
-    webs: list[tuple[str, float]] = []
-    reach = hub.bore_reach_mm
-    if reach > 0.0 and not spec.internal:
-        what = "the keyway's floor" if hub.keyway is not None else "the bore"
-        webs.append((f"between {what} and the root circle", rf - reach))
-    if hub.holes and hub.hole_diameter_mm is not None and hub.hole_circle_mm is not None:
-        rc, rh = hub.hole_circle_mm / 2.0, hub.hole_diameter_mm / 2.0
-        if reach > 0.0:
-            webs.append(("between the holes and the bore", rc - rh - reach))
-        webs.append(("between the holes and the root circle", rf - rc - rh))
-        if hub.holes > 1:
-            webs.append(("between neighbouring holes", 2.0 * rc * math.sin(math.pi / hub.holes) - 2.0 * rh))
-    return [
-        Notice(
-            "web",
-            f"thin web: the {name} has {fmt_mm(w)} mm of material {where}, under {MIN_WEB_PER_MODULE}·m = "
-            f"{fmt_mm(least)} mm",
-        )
-        for where, w in webs
-        if w < least
-    ]
+    holes to root, and hole to hole on the bolt circle (c·sin(π/n) − d); the one web rule's
+    warnings (gearsvg.parts.webs.gear_web_rule, whose refusal gearsvg.parts.gear.gear_part raises)."""
+    return list(gear_web_rule(spec.hub_holes, spec.tooth, name).warnings)
 
 
 def gear_warnings(spec: GearSpec, name: str = "gear") -> list[Notice]:

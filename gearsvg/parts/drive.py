@@ -18,7 +18,8 @@ from gearsvg.limits import check_range
 from gearsvg.numfmt import fmt, fmt_mm
 from gearsvg.parts.gear import circle_contour
 from gearsvg.parts.labels import label_height_for, place_label
-from gearsvg.profiles.disc import DiscSpec, disc_period
+from gearsvg.parts.webs import SAFE_WEB_PER_MODULE, Cut, Webs, judge_webs, webs_between
+from gearsvg.profiles.disc import DiscSpec, disc_period, pressure_angle_warning
 
 __all__ = [
     "DEFAULT_BORE_MM",
@@ -31,6 +32,8 @@ __all__ = [
     "disc_label",
     "disc_part",
     "drive_parts",
+    "drive_warnings",
+    "drive_web_rule",
     "output_hole_refusal",
     "output_label",
     "output_part",
@@ -84,7 +87,8 @@ class DriveSpec:
     holes that cut the bore, the lobes (the disc's root circle) or each other
     (:func:`output_hole_refusal`); an input bore
     that cuts the pin holes; mounting holes that cut the pin holes, each other or the rim; an
-    output plate too small for its pins, or whose bore cuts them.
+    output plate too small for its pins, or whose bore cuts them; and any part whose cuts leave
+    a web under gearsvg.parts.webs.LEAST_WEB_MM (:func:`drive_web_rule`).
     """
 
     disc: DiscSpec
@@ -120,6 +124,9 @@ class DriveSpec:
         self._check_disc()
         self._check_ring()
         self._check_output_plate()
+        thin = drive_web_rule(self).refusal
+        if thin is not None:
+            raise thin
 
     # -------------------------------------------------------------- checks
     def _check_disc(self) -> None:
@@ -276,6 +283,57 @@ def output_hole_refusal(spec: DriveSpec) -> Notice | None:
             f"must be more than {fmt_mm(2 * rh)} mm",
         )
     return None
+
+
+# --------------------------------------------------------------------------- webs
+
+
+def _part_cuts(spec: DriveSpec) -> tuple[tuple[str, list[Cut]], ...]:
+    """Each part's cuts as rings (gearsvg.parts.webs.Cut): the disc's lobed outline by its
+    root circle (exact where an output hole faces a valley, as hole 0 does), the plates' by
+    their round rims."""
+    ds = spec.disc
+    k, ro = spec.output_holes, spec.output_circle_radius_mm
+    rh, rd = spec.output_hole_radius_mm, spec.output_pin_mm / 2.0
+    disc = [
+        Cut("output holes", k, ro, rh, shrink="output-pin-diameter", place="output-circle"),
+        Cut.centre("bore", spec.bore_mm / 2.0, "bore"),
+        Cut.rim("lobe roots", ds.root_radius_mm),
+    ]
+    m, rm, h = spec.mounting_holes, spec.mounting_radius_mm, spec.mounting_hole_diameter_mm / 2.0
+    ring = [
+        Cut.centre("input bore", spec.input_bore_mm / 2.0, "input-bore"),
+        Cut("pin holes", ds.pins, ds.radius_mm, ds.pin_radius_mm, shrink="pin-diameter", place="pin-circle"),
+        Cut("mounting holes", m, rm, h, math.pi / m if m else 0.0, shrink="mounting-hole-diameter",
+            place="mounting-circle"),
+        Cut.rim("rim", spec.ring_radius_mm, "ring-diameter"),
+    ]  # fmt: skip
+    output = [
+        Cut("output pin holes", k, ro, rd, shrink="output-pin-diameter", place="output-circle"),
+        Cut.rim("rim", spec.output_plate_radius_mm, "output-plate"),
+    ]
+    if spec.output_bore_mm is not None:
+        output.insert(1, Cut.centre("output bore", spec.output_bore_mm / 2.0, "output-bore"))
+    return (("disc", disc), ("ring plate", ring), ("output plate", output))
+
+
+def drive_web_rule(spec: DriveSpec) -> Webs:
+    """Every part's webs judged by the one web rule (gearsvg.parts.webs.judge_webs): refused
+    under LEAST_WEB_MM (the first part's refusal: disc, ring plate, output plate), warned
+    under SAFE_WEB_PER_MODULE·m with m = 2E, the drive's module: the disc and the ring of pins
+    roll on circles 2E·(N−1) and 2E·N across, N−1 and N teeth of module 2E, and the lobes are
+    2E deep."""
+    least = SAFE_WEB_PER_MODULE * 2.0 * spec.disc.eccentricity_mm
+    words = f"{SAFE_WEB_PER_MODULE}·m = {fmt_mm(least)} mm (m = 2E, the drive's module)"
+    judged = [judge_webs(name, webs_between(cuts), least, words) for name, cuts in _part_cuts(spec)]
+    refusals = [j.refusal for j in judged if j.refusal is not None]
+    return Webs(refusals[0] if refusals else None, tuple(w for j in judged for w in j.warnings))
+
+
+def drive_warnings(spec: DriveSpec) -> list[Notice]:
+    """Every warning about a drive: its parts' thin webs (:func:`drive_web_rule`), then the
+    disc's pressure angle (gearsvg.profiles.disc.pressure_angle_warning)."""
+    return [*drive_web_rule(spec).warnings, *pressure_angle_warning(spec.disc)]
 
 
 # --------------------------------------------------------------------------- contours

@@ -24,6 +24,7 @@ from gearsvg.numfmt import fmt
 from gearsvg.parts.hub import hub_contours
 from gearsvg.parts.labels import label_height_for, place_label
 from gearsvg.parts.spec import GearSpec
+from gearsvg.parts.webs import gear_web_rule
 from gearsvg.profiles.registry import period_of, profile_holes
 
 __all__ = ["circle_contour", "gear_copies", "gear_drawing", "gear_marks", "gear_part", "toothed_contour"]
@@ -95,7 +96,8 @@ def gear_marks(
 def gear_part(spec: GearSpec, kerf_mm: float = 0.0, marks: bool = False, name: str = "gear") -> Part:
     """One gear as a part: its holes (bore, flats, keyway, holes, cut-outs) or a ring's teeth,
     then its outline.  Every cut contour is offset by half the kerf into the waste; the marks
-    (``marks``: pitch circle, centre cross, label) are not.
+    (``marks``: pitch circle, centre cross, label) are not.  GeometryError for webs under
+    gearsvg.parts.webs.LEAST_WEB_MM between its holes and its root circle.
     """
     d = kerf_mm / 2.0
     teeth = toothed_contour(spec, d)
@@ -106,6 +108,11 @@ def gear_part(spec: GearSpec, kerf_mm: float = 0.0, marks: bool = False, name: s
         mk = gear_marks(spec, arm) if marks else ()
         return Part(name, (teeth.reversed(), circle_contour(rim / 2.0 + d)), mk)
     holes = (*hub_contours(spec.hub_holes, spec.root_radius_mm, d), *profile_holes(spec.tooth, d))
+    # The one web rule's refusal, once hub_contours has refused holes that cut each other (its
+    # warnings are gearsvg.parts.checks.web_warnings).
+    thin = gear_web_rule(spec.hub_holes, spec.tooth).refusal
+    if thin is not None:
+        raise thin
     mk = gear_marks(spec, arm, ORIGIN, holes) if marks else ()
     return Part(name, (*holes, teeth), mk)
 

@@ -20,7 +20,7 @@ from __future__ import annotations
 
 import itertools
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from functools import lru_cache
 from typing import NamedTuple
 
@@ -29,7 +29,7 @@ from gearsvg.geometry import Segment, Vec, rotation
 from gearsvg.geometry.fitting import fit_exact
 from gearsvg.geometry.search import foot_parameter, golden_section_min
 from gearsvg.limits import check_range
-from gearsvg.numfmt import fmt_mm, rounding_bound_mm, tolerance_decimals
+from gearsvg.numfmt import fmt, fmt_mm, rounding_bound_mm, tolerance_decimals
 from gearsvg.profiles.curves import check_curve_form
 from gearsvg.profiles.period import CurvePiece, Period
 
@@ -42,12 +42,14 @@ __all__ = [
     "design_notes_point",
     "disc_period",
     "drive_report",
+    "eccentricity_refusal",
     "inflection",
     "loop_refusal",
     "max_curvature",
     "offset_refusal",
     "pin_spacing_refusal",
     "pressure_angle",
+    "pressure_angle_warning",
 ]
 
 #: The disc's default tolerance: 0.05 µm per mm of pin circle (3 µm on a 60 mm pin circle).
@@ -55,6 +57,14 @@ DISC_TOLERANCE_PER_MM = 5e-5
 
 #: The kind of fitted piece (gearsvg.geometry.fitting.fit_exact) for each form of curve.
 FIT_KIND = {"cubic": "minimax", "arc": "arc", "line": "line"}
+
+#: A disc whose least pressure angle is above this (degrees) is warned about: even its best
+#: contact turns the disc with only cos α of the pin's force (0.34 at 70°) and pushes the
+#: eccentric's bearing with tan α times as much (2.7 at 70°).  The least angle is about
+#: acos(E·N/R); designs keep E·N/R, the shortening coefficient, at 0.5 to 0.8 (37° to 60°),
+#: and 70° (E·N/R ≈ 0.34) is well past the usual range while leaving the defaults
+#: (56° for 11 pins on 60 mm at E = 1.5) unwarned.
+PRESSURE_ANGLE_WARN_DEG = 70.0
 
 #: Samples of half a lobe where the pressure angle's least value is bracketed, and the
 #: golden-section steps that refine it (to 1e-12 of the half lobe).
@@ -519,4 +529,82 @@ def drive_report(spec: DiscSpec) -> DiscReport:
         disc_min_concave_radius_mm=concave,
         root_diameter_mm=2.0 * spec.root_radius_mm,
         tip_diameter_mm=2.0 * spec.tip_radius_mm,
+    )
+
+
+def pressure_angle_warning(spec: DiscSpec) -> list[Notice]:
+    """A warning when the least pressure angle along the lobe (:func:`drive_report`) is above
+    PRESSURE_ANGLE_WARN_DEG: the drive carries little torque for the load on its bearings.
+
+    The eccentricity that brings it to the bound is found by bisection on E (the least angle
+    falls as E grows), up to the largest E the pin path allows (E·N < R).
+    """
+    least = drive_report(spec).pressure_angle_min_deg
+    if least <= PRESSURE_ANGLE_WARN_DEG:
+        return []
+    need = _eccentricity_for_pressure(spec)
+    more = "" if need is None else f"; raise eccentricity to {fmt_mm(need)} mm or more"
+    share = 100.0 * math.cos(math.radians(least))
+    return [
+        Notice(
+            "pressure-angle",
+            f"the disc's least pressure angle is {fmt(least, 4)}°, above {fmt(PRESSURE_ANGLE_WARN_DEG, 4)}°: "
+            f"even its best contact turns it with only {fmt(share, 1)} % of the pin's force, and the rest "
+            f"loads the eccentric's bearing{more}",
+        )
+    ]
+
+
+#: Bisection steps for the eccentricity that gives the warning's bound: 30 halvings leave it
+#: within 1e-9 of its bracket, finer than the message's 4 decimals.
+ECCENTRICITY_BISECTIONS = 30
+
+#: Steps of 10 % up from the estimate R·cos α/N (α_min ≈ acos(E·N/R)) to bracket that
+#: eccentricity: the estimate is within a few degrees for 5 or more pins.
+ECCENTRICITY_STEPS = 8
+
+
+def _eccentricity_for_pressure(spec: DiscSpec) -> float | None:
+    """The least E (to ECCENTRICITY_BISECTIONS halvings) whose least pressure angle is at most
+    PRESSURE_ANGLE_WARN_DEG with the same pins, or None where no buildable disc reaches it."""
+
+    def fits(e: float) -> bool:
+        try:
+            trial = replace(spec, eccentricity_mm=e)
+        except (GeometryError, ValueError):
+            return False
+        return drive_report(trial).pressure_angle_min_deg <= PRESSURE_ANGLE_WARN_DEG
+
+    lo = spec.eccentricity_mm
+    hi = spec.radius_mm * math.cos(math.radians(PRESSURE_ANGLE_WARN_DEG)) / spec.pins
+    for _ in range(ECCENTRICITY_STEPS):
+        if hi > lo and fits(hi):
+            break
+        hi *= 1.1
+    else:
+        return None
+    for _ in range(ECCENTRICITY_BISECTIONS):
+        mid = (lo + hi) / 2.0
+        if fits(mid):
+            hi = mid
+        else:
+            lo = mid
+    return hi
+
+
+def eccentricity_refusal(spec: DiscSpec, decimals: int) -> GeometryError | None:
+    """Why a disc written with ``decimals`` decimals is refused: its lobes, 2E deep, within what
+    rounding moves each point, (√2/2)·10⁻ᵈ (gearsvg.numfmt.rounding_bound_mm), each way, so that
+    the file cannot tell the disc from a circle: E ≤ that bound.  None when the file holds it."""
+    e, bound = spec.eccentricity_mm, rounding_bound_mm(decimals)
+    if e > bound:
+        return None
+    return GeometryError(
+        Notice(
+            "eccentricity",
+            f"eccentricity {fmt_mm(e)} mm makes lobes {fmt_mm(2 * e)} mm deep, which {decimals} decimals "
+            f"cannot hold: rounding moves each point by up to {fmt_mm(bound)} mm, and the disc would be "
+            f"written as a circle; eccentricity must be more than {fmt_mm(bound)} mm",
+        ),
+        (("raise", "eccentricity"), ("raise", "precision")),
     )
