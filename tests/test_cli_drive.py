@@ -278,7 +278,7 @@ def test_a_drive_that_carries_little_torque_is_warned_about(
     out = tmp_path / "drive.svg"
     r = run("cycloidal-drive", *DRIVE, *args, "--part", "disc", "-o", str(out))
     assert r.code == 0, r.err
-    assert f"Warning: {message}" in r.err and "raise eccentricity to 0.9343 mm or more" in r.err
+    assert f"Warning: {message}" in r.err and "raise eccentricity to 0.9344 mm or more" in r.err
     assert out.stat().st_size > 1000
 
 

@@ -19,15 +19,18 @@ from gearsvg.geometry import Contour, Segment, Vec, rotation
 from gearsvg.geometry.search import golden_section_min
 from gearsvg.profiles.disc import (
     DISC_TOLERANCE_PER_MM,
+    PRESSURE_ANGLE_WARN_DEG,
     DiscOutline,
     DiscSpec,
     Epitrochoid,
     design_notes_point,
     disc_period,
     drive_report,
+    eccentricity_refusal,
     inflection,
     max_curvature,
     pressure_angle,
+    pressure_angle_warning,
 )
 
 #: The two drives of the proof: 1:10 (11 pins of 5 mm on 60 mm, E = 1.5 mm) and 1:20 (21 pins of
@@ -421,3 +424,39 @@ def test_epitrochoid_is_a_curve() -> None:
     for t in (0.0, 0.1, 0.2):
         p = path.point(t) + path.normal(t) * 0.01
         assert path.error(p, t) == pytest.approx(0.01, abs=1e-13)
+
+
+# --------------------------------------------------------------------------- degenerate eccentricity
+
+
+@pytest.mark.parametrize(
+    ("eccentricity", "decimals", "refused"),
+    [(1e-300, 5, True), (7.07e-6, 5, True), (7.08e-6, 5, False), (1e-9, 12, False), (1e-9, 8, True)],
+    ids=["1e-300", "under-5-decimals", "over-5-decimals", "12-decimals", "8-decimals"],
+)
+def test_an_eccentricity_under_the_rounding_is_refused(
+    eccentricity: float, decimals: int, refused: bool
+) -> None:
+    """The lobes are 2E deep; rounding moves each point by (√2/2)·10⁻ᵈ (7.07e-6 mm at 5)."""
+    why = eccentricity_refusal(spec_of("1to10", eccentricity_mm=eccentricity), decimals)
+    assert (why is not None) == refused
+    if why is not None:
+        assert why.cause == "eccentricity" and f"which {decimals} decimals cannot hold" in str(why)
+
+
+@pytest.mark.parametrize("name", list(DRIVES), ids=list(DRIVES))
+def test_the_proof_drives_carry_torque(name: str) -> None:
+    assert pressure_angle_warning(spec_of(name)) == []
+
+
+def test_a_low_eccentricity_is_warned_about_with_the_one_that_reaches_the_bound() -> None:
+    (w,) = pressure_angle_warning(spec_of("1to10", eccentricity_mm=0.3))
+    assert w.cause == "pressure-angle" and "least pressure angle is 83.7326°, above 70°" in w
+    need = float(w.rsplit("raise eccentricity to ", 1)[1].split(" mm")[0])
+    assert (
+        drive_report(spec_of("1to10", eccentricity_mm=need)).pressure_angle_min_deg <= PRESSURE_ANGLE_WARN_DEG
+    )
+    assert (
+        drive_report(spec_of("1to10", eccentricity_mm=need - 1e-3)).pressure_angle_min_deg
+        > PRESSURE_ANGLE_WARN_DEG
+    )

@@ -543,7 +543,8 @@ def pressure_angle_warning(spec: DiscSpec) -> list[Notice]:
     if least <= PRESSURE_ANGLE_WARN_DEG:
         return []
     need = _eccentricity_for_pressure(spec)
-    more = "" if need is None else f"; raise eccentricity to {fmt_mm(need)} mm or more"
+    # Rounded up, so that the eccentricity the message gives does reach the bound.
+    more = "" if need is None else f"; raise eccentricity to {fmt_mm(math.ceil(need * 1e4) / 1e4)} mm or more"
     share = 100.0 * math.cos(math.radians(least))
     return [
         Notice(
