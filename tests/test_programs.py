@@ -116,7 +116,7 @@ def test_a_gearsvg_chromium_that_cannot_run_is_missing(tmp_path: Path) -> None:
     assert any(ln.endswith(reason) and "SKIPPED [2]" in ln for ln in summary(out, "SKIPPED")), out
 
 
-def test_the_readme_gives_the_one_install_command() -> None:
+def test_the_manual_gives_the_one_install_command() -> None:
     assert INSTALL_ALL == "apt-get install librsvg2-bin inkscape librecad python3-lxml chromium locales"
-    development = (ROOT / "README.md").read_text(encoding="utf-8").split("## Development", 1)[1]
+    development = (ROOT / "docs" / "development.md").read_text(encoding="utf-8")
     assert INSTALL_ALL in development
