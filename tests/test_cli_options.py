@@ -77,7 +77,9 @@ def test_gear_help_starts_with_the_required_module_and_teeth() -> None:
     from click.testing import CliRunner
 
     out = CliRunner().invoke(cli, ["gear", "--help"], terminal_width=100).output
-    opts = re.findall(r"^  (-\w, --[\w-]+|--[\w-]+)", out.split("Options:", 1)[1], flags=re.M)
+    # The options' list starts at its first heading ("Required:", gearsvg.cli.helpfmt).
+    listed = re.split(r"^(?:Options|Required):$", out, maxsplit=1, flags=re.M)[1]
+    opts = re.findall(r"^  (-\w, --[\w-]+|--[\w-]+)", listed, flags=re.M)
     assert opts[:2] == ["-m, --module", "-z, --teeth"]
 
 

@@ -45,16 +45,30 @@ if TYPE_CHECKING:
 
 __all__ = ["BATCH_KINDS", "COMMANDS", "EXIT_INTERRUPTED", "LazyCommands", "Terminated", "cli", "main"]
 
-#: Every command, by its name, as "module:attribute" (``--help`` lists them sorted by name).
+#: Every command, by its name, as "module:attribute", in the order ``--help`` lists them: as
+#: a user meets them, the drawings first (one gear, then gears together), then the reports.
 COMMANDS = {
     "gear": "gearsvg.cli.draw:gear",
     "pair": "gearsvg.cli.draw:pair",
-    "info": "gearsvg.cli.info:info",
-    "accuracy": "gearsvg.cli.accuracy:accuracy",
     "rack": "gearsvg.cli.rack:rack",
     "planetary": "gearsvg.cli.draw:planetary",
-    "batch": "gearsvg.cli.batch:batch",
     "cycloidal-drive": "gearsvg.cli.drive:cycloidal_drive",
+    "info": "gearsvg.cli.info:info",
+    "accuracy": "gearsvg.cli.accuracy:accuracy",
+    "batch": "gearsvg.cli.batch:batch",
+}
+
+#: Each command's summary in ``gearsvg --help``: one whole line at 80 columns (click would cut
+#: the first sentence of the command's help to fit, with "...").
+SUMMARIES = {
+    "gear": "Draw one gear: external or a ring, of any tooth system.",
+    "pair": "Draw two gears in mesh, or a pinion on a rack.",
+    "rack": "Draw a straight rack with the ISO 53 profile.",
+    "planetary": "Draw a sun, its planets and their ring, in mesh.",
+    "cycloidal-drive": "Draw a cycloidal drive's disc, ring plate and output plate.",
+    "info": "Print a gear's dimensions, a pair's mesh or a drive's data.",
+    "accuracy": "Measure how far the drawn flank lies from the exact curve.",
+    "batch": "Write many drawings, listed in a TOML file, in one run.",
 }
 
 #: Exit status of a run stopped by Ctrl-C (128 + SIGINT), as shells report it.
@@ -163,6 +177,29 @@ class GearsvgGroup(click.Group):
         #: Whether start-up runs with the collector paused (:func:`main`), until the command is found.
         self.collector_paused = False
 
+    def list_commands(self, ctx: click.Context) -> list[str]:
+        """The commands in the order of :data:`COMMANDS` (click sorts them by name)."""
+        return list(self.commands)
+
+    def format_commands(self, ctx: click.Context, formatter: click.HelpFormatter) -> None:
+        """The command list, each with its whole one-line summary (:data:`SUMMARIES`), which
+        also spares ``--help`` importing every command to read its help."""
+        rows = [
+            (name, SUMMARIES.get(name) or self.commands[name].get_short_help_str(limit=200))
+            for name in self.list_commands(ctx)
+        ]
+        if rows:
+            with formatter.section("Commands"):
+                formatter.write_dl(rows)
+
+    def parse_args(self, ctx: click.Context, args: list[str]) -> list[str]:
+        """No arguments at all: the help, as ``--help`` prints it, on standard error, with exit
+        status 2 (no command is a usage error, and standard output stays for drawings)."""
+        if not args and self.no_args_is_help and not ctx.resilient_parsing:
+            click.echo(ctx.get_help(), err=True, color=ctx.color)
+            ctx.exit(2)
+        return super().parse_args(ctx, args)
+
     def resolve_command(
         self, ctx: click.Context, args: list[str]
     ) -> tuple[str | None, click.Command | None, list[str]]:
@@ -216,11 +253,11 @@ def _report(message: str, code: int) -> NoReturn:
 )
 @click.version_option(__version__, "-V", "--version", prog_name="gearsvg")
 def cli() -> None:
-    """Gears as laser-ready SVG and DXF outlines, from exact curves.
+    """Laser-ready SVG and DXF drawings of toothed parts, from exact curves.
 
-    Involute spur and ring gears, pairs, racks and planetary sets; BS 978 cycloidal clock
-    wheels and pinions (--profile cycloidal); lantern gears (--profile lantern); and the discs
-    and plates of a cycloidal drive (cycloidal-drive).
+    Involute spur and ring gears, racks, pairs and planetary sets; BS 978 clock wheels and
+    pinions (--profile cycloidal); lantern gears (--profile lantern); and cycloidal drives'
+    discs and plates (cycloidal-drive).  COMMAND --help gives each command's options.
 
     \b
     Examples:
@@ -250,7 +287,8 @@ def main(collector_paused: bool = False) -> None:
     """The command line, run as a whole process (gearsvg.__main__ runs it).
 
     SIGTERM and SIGHUP unwind the run like Ctrl-C does, so that a temporary output file is
-    removed and the error is one line; SIGKILL cannot be caught (see README "Reliability").
+    removed and the error is one line; SIGKILL cannot be caught (see docs/output.md, "Atomic
+    writes").
     With ``collector_paused`` (the caller paused the garbage collector before importing this
     module), the collector resumes once the command is found.
     """

@@ -310,7 +310,7 @@ Examples:
   gearsvg pair -m 5 -z 24 --mate 52 -o pair.svg
   gearsvg pair -m 5 -z 22 --mate 42 --internal --plate -o ring-pair.dxf
   gearsvg pair -m 2 -z 12 --mate 30 --backlash 0.1 --backlash-by teeth -o pair.svg
-  gearsvg pair -m 2 -z 10 --mate 30 --shift auto --center-distance 41 -o shifted.svg
+  gearsvg pair -m 2 -z 10 --mate 30 --center-distance 41 -o shifted.svg
   gearsvg pair -m 5 -z 6 --mate 8 --rack -o rack-pair.svg
   gearsvg pair -m 5 -z 24 --mate 52 --animate --rpm 20 -o preview.svg
 """,

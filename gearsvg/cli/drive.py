@@ -294,12 +294,16 @@ def or_a_drive(command: click.Command) -> click.Command:
     --json).
     """
     names = {p.name for p in command.params}
-    command.params = [
-        made_option("teeth", required=False, help="Number of teeth z; or --pins, for a drive.")
-        if p.name == "teeth"
-        else p
-        for p in command.params
-    ]
+    # -z and --pin-diameter, the gear's, say what they are for a drive too.
+    both = {
+        "teeth": made_option("teeth", required=False, help="Number of teeth z; or --pins, for a drive."),
+        "pin_diameter_mm": made_option(
+            "pin-diameter",
+            help="Diameter of the pins, mm: a lantern's (and of their holes in its disc), or a "
+            "cycloidal drive's ring pins D (with --pins).",
+        ),
+    }
+    command.params = [both.get(p.name or "", p) for p in command.params]
     help_ = {"pins": "Instead of a gear: a cycloidal drive of N ring pins (its report)."}
     command.params += [
         made_option(n, required=False, **({"help": help_[n]} if n in help_ else {}))

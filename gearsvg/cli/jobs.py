@@ -20,6 +20,7 @@ from typing import TYPE_CHECKING, Any
 
 import click
 
+from gearsvg.cli.helpfmt import SectionedHelp
 from gearsvg.errors import GeometryError, Notice
 from gearsvg.limits import MM_PER_INCH
 
@@ -219,8 +220,9 @@ class Job:
         write_output(self.data(), self.out.path)
 
 
-class DrawingCommand(click.Command):
-    """A command whose callback returns a :class:`Job`, which the command then runs."""
+class DrawingCommand(SectionedHelp):
+    """A command whose callback returns a :class:`Job`, which the command then runs (its
+    ``--help`` in sections, gearsvg.cli.helpfmt)."""
 
     def invoke(self, ctx: click.Context) -> Any:
         job = super().invoke(ctx)

@@ -41,7 +41,7 @@ ROOT_FORMS = (
     "arc: the article's tangent arc, a fillet of --fillet radius tangent to the root circle and "
     "the flank. generated: the fillet that the ISO 53 basic rack cuts (tip radius "
     "--rack-tip-radius), undercut included. auto: generated, unless the arc provably clears every "
-    "standard mate (see README)."
+    "standard mate (see docs/gears.md)."
 )
 
 #: A ring mate's rim, where a command draws one.
@@ -376,7 +376,7 @@ OPTIONS: dict[str, Opt] = {
             "center-distance",
             "center_distance_mm",
             limit="center-distance",
-            help="Mesh at this centre distance (mm): the shifts are solved for (see README).",
+            help="Mesh at this centre distance (mm): the shifts are solved for (see docs/pairs.md).",
         ),
         Opt("mate-bore", "mate_bore_mm", limit="bore", help="External mate's bore diameter in mm."),
         Opt(
@@ -462,12 +462,13 @@ def options(*names: str) -> Callable[[F], F]:
     return apply
 
 
-def size_options(*first: Callable[[F], F]) -> Callable[[F], F]:
+def size_options(*first: Callable[[F], F], fit_help: str | None = None) -> Callable[[F], F]:
     """Module (or an inch pitch), pressure angle, fit and units: shared by every command, which
     resolves the module from them (gearsvg.cli.types.resolve_module) before any other check.
 
     ``first`` are the command's required options, shown right after ``-m`` so that what a
-    newcomer must give comes first in ``--help``.
+    newcomer must give comes first in ``--help``; ``fit_help`` is the command's own help for
+    ``--fit`` (a rack has no curved flanks to fit).
     """
 
     def apply(f: F) -> F:
@@ -476,7 +477,9 @@ def size_options(*first: Callable[[F], F]) -> Callable[[F], F]:
             [
                 option("module"),
                 *first,
-                options("diametral-pitch", "circular-pitch", "pressure-angle", "fit", "units"),
+                options("diametral-pitch", "circular-pitch", "pressure-angle"),
+                option("fit", help=fit_help) if fit_help else option("fit"),
+                option("units"),
             ],
         )
 

@@ -14,6 +14,7 @@ from typing import TYPE_CHECKING, Any
 
 import click
 
+from gearsvg.cli.helpfmt import SectionedHelp
 from gearsvg.cli.jobs import library
 from gearsvg.cli.options import system_option
 from gearsvg.profiles.registry import PROFILES, declared_options, get
@@ -334,7 +335,7 @@ def profile_named(args: list[str]) -> str | None:
     return found
 
 
-class ProfileCommand(click.Command):
+class ProfileCommand(SectionedHelp):
     """A command that takes --profile.  Its callback receives the tooth systems' own options
     (each spec's, :class:`OptionDecl` with ``spec``) as one mapping, ``system_options``, by
     their keywords; the drawing's (``plates``) and every other option by their own keywords.

@@ -32,7 +32,8 @@ Examples:
         limit="rack-teeth",
         required=False,
         help="Number of teeth; or give --length.",
-    )
+    ),
+    fit_help="For gears only: a rack's flanks are straight lines, which no fit changes.",
 )
 @option("length")
 @option(

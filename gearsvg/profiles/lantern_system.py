@@ -45,8 +45,7 @@ class LanternSystem:
             "pin-diameter",
             "pin_diameter_mm",
             limit="pin-diameter",
-            help="Diameter of the pins, mm: a lantern's (and of their holes in its disc), or a "
-            "cycloidal drive's ring pins D.",
+            help="Diameter of a lantern's pins (and of their holes in its disc), mm.",
             default_text="π·m/2 for a lantern",
         ),
         OptionDecl(
