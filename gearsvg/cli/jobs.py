@@ -20,6 +20,7 @@ from typing import TYPE_CHECKING, Any
 
 import click
 
+from gearsvg.cli.helpfmt import SectionedHelp
 from gearsvg.cli.inert import InertChecked
 from gearsvg.errors import GeometryError, Notice
 from gearsvg.limits import MM_PER_INCH
@@ -224,9 +225,10 @@ class Job:
         write_output(self.data(), self.out.path)
 
 
-class DrawingCommand(InertChecked):
+class DrawingCommand(InertChecked, SectionedHelp):
     """A command whose callback returns a :class:`Job`, which the command then runs (an option
-    that would do nothing refused first: gearsvg.cli.inert)."""
+    that would do nothing refused first: gearsvg.cli.inert; its ``--help`` in sections,
+    gearsvg.cli.helpfmt)."""
 
     def invoke(self, ctx: click.Context) -> Any:
         job = super().invoke(ctx)
