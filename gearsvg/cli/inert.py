@@ -58,15 +58,6 @@ def _svg(v: Values) -> bool:
     return v.get("animate") or _kind(v) == "svg"
 
 
-def _lantern_role(v: Values) -> str | None:
-    """The role of ``gear --profile lantern``'s gear (None: another system): --role, or the
-    pinion where it has fewer teeth than its mate, as every system that takes --role has it."""
-    if v.get("profile") != "lantern" or v.get("mate") is None:
-        return None
-    role = v.get("role")
-    return str(role) if role is not None else ("pinion" if v["teeth"] < v["mate"] else "wheel")
-
-
 def _rules(
     options: tuple[str, ...], commands: Collection[str], when: Callable[[Values], bool], why: str
 ) -> list[Inert]:
@@ -158,31 +149,12 @@ INERT: tuple[Inert, ...] = (
         "it sizes the plate's axle holes; give --plate too",
     ),
     # Backlash.
-    Inert(
-        "backlash-by",
-        frozenset(("pair", "info")),
-        lambda v: v.get("profile", "involute") not in ("involute", None),
-        "a cycloidal or lantern pair's backlash is always in its teeth",
-    ),
     Inert("backlash-by", frozenset(("info",)), lambda v: v.get("mate") is None, "it applies with --mate"),
     Inert(
         "backlash-by",
         frozenset(("pair", "info")),
         lambda v: v.get("backlash_mm") == 0.0,
         "--backlash 0 leaves no backlash to make",
-    ),
-    # A lantern's pinion (the lantern: pins in discs) and wheel.
-    Inert(
-        "plates",
-        frozenset(("gear",)),
-        lambda v: _lantern_role(v) == "wheel",
-        "it counts the lantern's discs, and this gear is its wheel (the lantern is --role pinion)",
-    ),
-    Inert(
-        "backlash",
-        frozenset(("gear",)),
-        lambda v: _lantern_role(v) == "pinion",
-        "a lantern's pins and discs are not thinned; the backlash is in the wheel's teeth",
     ),
     # A cycloidal drive's parts, one drawn alone.
     *_rules(
@@ -208,10 +180,18 @@ INERT: tuple[Inert, ...] = (
 
 def refuse_inert(command: str, values: Values, given: Collection[str]) -> None:
     """Usage error for the first option of ``given`` (long names) that would do nothing in
-    ``command`` with these ``values`` (by keyword), as :data:`INERT` has it."""
+    ``command`` with these ``values`` (by keyword), as :data:`INERT` has it, or for a command
+    that takes ``--profile``, as its tooth system says (ToothSystem.inert_options)."""
     for rule in INERT:
         if rule.option in given and command in rule.commands and rule.when(values):
             raise click.UsageError(f"--{rule.option} would do nothing: {rule.why}")
+    if "profile" not in values:
+        return
+    from gearsvg.profiles.registry import PROFILES, get
+
+    for option, why in get(values["profile"] or PROFILES[0]).inert_options(command, values):
+        if option in given:
+            raise click.UsageError(f"--{option} would do nothing: {why}")
 
 
 def given_options(ctx: click.Context) -> frozenset[str]:

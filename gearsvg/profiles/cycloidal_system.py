@@ -10,6 +10,8 @@ from typing import TYPE_CHECKING, Any
 from gearsvg.profiles.system import COMMON_LABELS, Mesh, OptionDecl, Value
 
 if TYPE_CHECKING:
+    from collections.abc import Mapping
+
     from gearsvg.errors import Notice
     from gearsvg.geometry import Contour
     from gearsvg.profiles.cycloid import CycloidalSpec
@@ -200,6 +202,12 @@ class CycloidalSystem:
         assert isinstance(driver, CycloidalSpec) and isinstance(driven, CycloidalSpec)
         wheel = driver if driver.role == "wheel" else driven
         return recess_contact_ratio(wheel)
+
+    def inert_options(self, command: str, values: Mapping[str, Any]) -> tuple[tuple[str, str], ...]:
+        """``--backlash-by`` in a pair: a cycloidal pair's backlash is always in its teeth."""
+        if command in ("pair", "info"):
+            return (("backlash-by", "a cycloidal pair's backlash is always in its teeth"),)
+        return ()
 
 
 #: The cycloidal tooth system.

@@ -16,6 +16,8 @@ from gearsvg.numfmt import fmt
 from gearsvg.profiles.system import COMMON_LABELS, TOOTH_OPTIONS, Mesh, OptionDecl, Value
 
 if TYPE_CHECKING:
+    from collections.abc import Mapping
+
     from gearsvg.errors import Notice
     from gearsvg.geometry import Contour
     from gearsvg.profiles.involute_spec import InvoluteSpec
@@ -192,6 +194,11 @@ class InvoluteSystem:
         from gearsvg.profiles.involute_pair import contact_ratio
 
         return contact_ratio(mesh)
+
+    def inert_options(self, command: str, values: Mapping[str, Any]) -> tuple[tuple[str, str], ...]:
+        """None: every involute option a command takes shapes what it draws or reports (the
+        rules that depend on other options are gearsvg.cli.inert's)."""
+        return ()
 
 
 #: The involute tooth system.

@@ -10,6 +10,8 @@ from gearsvg.profiles.cycloidal_system import ROLE, choose_role
 from gearsvg.profiles.system import COMMON_LABELS, Mesh, OptionDecl, Value
 
 if TYPE_CHECKING:
+    from collections.abc import Mapping
+
     from gearsvg.errors import Notice
     from gearsvg.geometry import Contour
     from gearsvg.profiles.lantern import LanternDisc, LanternSpec
@@ -188,6 +190,24 @@ class LanternSystem:
         wheel = mesh.driver if isinstance(mesh.driver, LanternSpec) else mesh.driven
         assert isinstance(wheel, LanternSpec)
         return wheel.contact_ratio
+
+    def inert_options(self, command: str, values: Mapping[str, Any]) -> tuple[tuple[str, str], ...]:
+        """``--backlash-by`` in a pair (its backlash is always in the wheel's teeth); for one
+        gear, ``--plates`` for the wheel and ``--backlash`` for the lantern (its pins and discs
+        are not thinned)."""
+        found: list[tuple[str, str]] = []
+        if command in ("pair", "info"):
+            found.append(("backlash-by", "a lantern pair's backlash is always in its teeth"))
+        if command == "gear" and values.get("mate") is not None:
+            if choose_role(values.get("role"), values["teeth"], values["mate"]) == "wheel":
+                why = (
+                    "it counts the lantern's discs, and this gear is its wheel (the lantern is --role pinion)"
+                )
+                found.append(("plates", why))
+            else:
+                why = "a lantern's pins and discs are not thinned; the backlash is in the wheel's teeth"
+                found.append(("backlash", why))
+        return tuple(found)
 
 
 #: The lantern tooth system.

@@ -14,6 +14,8 @@ from typing import TYPE_CHECKING, Any, NamedTuple, Protocol, runtime_checkable
 from gearsvg.errors import Notice
 
 if TYPE_CHECKING:
+    from collections.abc import Mapping
+
     from gearsvg.geometry import Contour, Segment
     from gearsvg.profiles.period import CurvePiece
 
@@ -272,4 +274,10 @@ class ToothSystem(Protocol):
     def contact_ratio(self, mesh: Mesh) -> float:
         """The contact ratio of a pair as :meth:`pair` designed it (its centre distance and
         working pressure angle too); GeometryError where the teeth never meet."""
+        ...
+
+    def inert_options(self, command: str, values: Mapping[str, Any]) -> tuple[tuple[str, str], ...]:
+        """The options (long names, without dashes) that would do nothing for this system's
+        gear in ``command`` (gear, pair, info, …) with these ``values`` (the command's options
+        by keyword), each with why; refused where given (gearsvg.cli.inert)."""
         ...

@@ -187,6 +187,9 @@ class StraightSystem:
     def contact_ratio(self, mesh: Mesh) -> float:
         raise ValueError("straight-sided pairs are not drawn by this example")
 
+    def inert_options(self, command: str, values: Any) -> tuple[tuple[str, str], ...]:
+        return ()  # its one option, --tip-height, always shapes the teeth
+
 
 #: The tooth system the entry point names.
 SYSTEM = StraightSystem()
