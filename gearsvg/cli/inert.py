@@ -59,12 +59,22 @@ def _svg(v: Values) -> bool:
 
 
 def _lantern_role(v: Values) -> str | None:
-    """The role of ``gear --profile lantern``'s gear (None: another system): --role, or the
-    pinion where it has fewer teeth than its mate, as every system that takes --role has it."""
-    if v.get("profile") != "lantern" or v.get("mate") is None:
+    """The role of ``gear``'s gear where its tooth system's pinion is pins in discs (a system
+    that takes --plates: the lantern's), else None: --role, or the pinion where it has fewer
+    teeth than its mate, as every system that takes --role has it."""
+    profile, mate = v.get("profile"), v.get("mate")
+    if not isinstance(profile, str) or mate is None:
+        return None
+    from gearsvg.profiles.registry import get
+
+    try:
+        system = get(profile)
+    except ValueError:
+        return None  # --profile refuses it
+    if not any(d.name == "plates" for d in system.options):
         return None
     role = v.get("role")
-    return str(role) if role is not None else ("pinion" if v["teeth"] < v["mate"] else "wheel")
+    return str(role) if role is not None else ("pinion" if v["teeth"] < mate else "wheel")
 
 
 def _rules(
