@@ -417,7 +417,5 @@ def mesh_report(
         at_rest if at_rest > tol else 0.0,
         sweep if collides else 0.0,
         cause if collides else None,
-        # The normal gap on each side of a tooth, jt·cos α′/2, where the sampled (radial) gap
-        # overstates it on flanks that run nearly radially.
-        min(-sweep, pair.backlash_mm * math.cos(aw) / 2.0),
+        -sweep,
     )

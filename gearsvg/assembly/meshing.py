@@ -2,9 +2,10 @@
 deep two drawn outlines overlap (or how far apart they stand) as they turn.
 
 A point p is inside an outline when a ray from it, straight away from the gear's centre,
-crosses the outline an odd number of times; its depth is the distance along that ray to the
-nearest crossing.  The involute's pairs (gearsvg.assembly.involute_mesh) and the pairs of the
-other tooth systems (gearsvg.assembly.profile_mesh) are both judged by it.
+crosses the outline an odd number of times; its depth (or, outside, its gap) is its Euclidean
+distance to the outline, along the outline's normal.  The involute's pairs
+(gearsvg.assembly.involute_mesh) and the pairs of the other tooth systems
+(gearsvg.assembly.profile_mesh) are both judged by it.
 """
 
 from __future__ import annotations
@@ -14,7 +15,8 @@ from dataclasses import dataclass
 from typing import Protocol
 
 from gearsvg.errors import Notice
-from gearsvg.geometry import Contour, Line, Vec
+from gearsvg.geometry import Arc, Contour, Cubic, Line, Segment, Vec
+from gearsvg.geometry.search import golden_section_min
 from gearsvg.parts.spec import GearSpec
 
 __all__ = [
@@ -32,6 +34,14 @@ __all__ = [
 #: Overlap of drawn outlines (mm, per mm of module) below which two outlines count as
 #: touching, not colliding: sampling the outlines at 1/200 of a flank leaves this much noise.
 OVERLAP_TOLERANCE_PER_MODULE = 2e-4
+
+#: Grid cells across an outline's depth (tip to root) in which its chords are looked up.
+CELLS_PER_DEPTH = 8
+
+#: Golden-section steps that search a sampled curve between its samples for the deepest point
+#: (or the least gap): 0.618^16 narrows a sample step to 5e-4 of it, and the depth near its
+#: extreme varies with the square of the parameter.
+REFINE_STEPS = 16
 
 
 @dataclass(frozen=True)
@@ -64,31 +74,54 @@ class PairSpec:
 
 
 class OutlineIndex:
-    """A toothed contour, sampled into chords and indexed by polar angle, for inside tests.
+    """A toothed contour, split into chords and indexed, for the signed distance of a point to
+    it: how far inside (positive) or outside (negative) the outline it lies.
 
-    A point is inside the outline when a ray from it, straight away from the gear's centre,
-    crosses the outline an odd number of times.  Only the chords whose angular span holds the
-    point's polar angle can cross that ray, so they are kept in angular buckets.  Outlines
-    with undercut are not star-shaped (their polar angle turns back along the flank), which
-    this handles.  ``depth`` is how far along the ray the nearest crossing is, positive inside.
+    Inside or outside: a ray from the point, straight away from the gear's centre, crosses the
+    outline an odd number of times when it is inside.  Only the chords whose angular span
+    holds the point's polar angle can cross that ray, so they are kept in angular buckets.
+    Outlines with undercut are not star-shaped (their polar angle turns back along the flank),
+    which this handles.
 
-    Every crossing lies between ``r_min`` (the chords' least distance from the centre) and
-    ``r_max`` (their farthest end), which bounds the depth of a point outside that annulus
+    How far: the Euclidean distance to the outline, along its normal (not along the ray, which
+    on a nearly radial flank is many times longer).  The chords also lie in a square grid of
+    cells; the chords of the point's own angular bucket give an upper bound d of the distance,
+    and only the cells within d of the point can hold a nearer chord.  A chord is within
+    ``sag`` of its segment, so the nearest point of the outline lies on a segment whose chord
+    is within 2·sag of the nearest chord: on each such segment the foot of the normal is
+    found (:func:`segment_foot`), and the nearest foot is the distance.  Near the outline (as
+    near as the chords stray from it) the side is the foot's, left of the outline's direction
+    inside a counter-clockwise outline, not the chords'.
+
+    Every chord lies between ``r_min`` (the chords' least distance from the centre) and
+    ``r_max`` (their farthest end), which bounds the distance of a point outside that annulus
     without looking at a chord (:meth:`depth_bound`).
     """
 
     def __init__(self, contour: Contour, per_segment: int = 24, buckets: int = 4096) -> None:
+        self.segments = contour.segments
         pts: list[tuple[float, float]] = []
-        for seg in contour.segments:
+        params: list[tuple[int, float, float]] = []
+        self.sag = 0.0
+        for j, seg in enumerate(self.segments):
             n = 1 if isinstance(seg, Line) else per_segment
+            self.sag = max(self.sag, chord_sag(seg, n))
             pts += [(q.x, q.y) for q in (seg.point(i / n) for i in range(n))]
+            params += [(j, i / n, (i + 1) / n) for i in range(n)]
         self.n = buckets
         self.bins: list[list[tuple[float, float, float, float]]] = [[] for _ in range(buckets)]
         self.r_max = max(math.hypot(x, y) for x, y in pts)
         self.r_min = min(_chord_distance(pts[i], pts[(i + 1) % len(pts)]) for i in range(len(pts)))
+        # An eighth of the outline's depth, or twice its mean chord: a cell holds a few chords
+        # of each curve through it, and a gap of a tooth's depth spans a few cells.
+        length = sum(math.dist(pts[i - 1], pts[i]) for i in range(len(pts)))
+        self.cell = max(2.0 * length / len(pts), (self.r_max - self.r_min) / CELLS_PER_DEPTH, 1e-9)
+        self.cells: dict[tuple[int, int], list[tuple[float, float, float, float, int, float, float]]] = {}
+        area = 0.0
         two_pi = 2.0 * math.pi
         for i in range(len(pts)):
             (x0, y0), (x1, y1) = pts[i], pts[(i + 1) % len(pts)]
+            area += x0 * y1 - x1 * y0
             a0, a1 = math.atan2(y0, x0), math.atan2(y1, x1)
             span = (a1 - a0 + math.pi) % two_pi - math.pi
             lo = a0 if span >= 0 else a0 + span
@@ -96,11 +129,22 @@ class OutlineIndex:
             k1 = k0 + math.ceil(abs(span) / two_pi * buckets) + 1
             for k in range(k0, k1 + 1):
                 self.bins[k % buckets].append((x0, y0, x1, y1))
+            j, ta, tb = params[i]
+            chord = (x0, y0, x1 - x0, y1 - y0, j, ta, tb)
+            c = self.cell
+            gx0, gx1 = sorted((math.floor(x0 / c), math.floor(x1 / c)))
+            gy0, gy1 = sorted((math.floor(y0 / c), math.floor(y1 / c)))
+            for gx in range(gx0, gx1 + 1):
+                for gy in range(gy0, gy1 + 1):
+                    self.cells.setdefault((gx, gy), []).append(chord)
+        #: +1: the outline runs counter-clockwise (its inside on the left), −1 clockwise.
+        self.turn = 1.0 if area > 0.0 else -1.0
 
     def depth_bound(self, r: float, internal: bool) -> float:
-        """An upper bound of the material's depth (:func:`_depth`) at a point r from the centre.
+        """An upper bound of the material's depth (:meth:`material_depth`) at a point r from the
+        centre.
 
-        Outside the annulus r_min..r_max the nearest crossing is at least the distance to it:
+        Outside the annulus r_min..r_max the outline is at least the distance to it away:
         beyond r_max an external gear's point is outside by r − r_max or more; within r_min a
         ring's point is in its bore, out of its material, by r_min − r or more.
         """
@@ -108,31 +152,179 @@ class OutlineIndex:
             return r - self.r_min if r < self.r_min else math.inf
         return self.r_max - r if r > self.r_max else math.inf
 
-    def depth(self, p: Vec) -> float:
-        """How far inside the outline p lies, along its radial ray (negative: outside)."""
-        r = math.hypot(p.x, p.y)
+    def scan(self, p: Vec) -> tuple[bool, float]:
+        """(whether p is inside, an upper bound of its distance to the chords): its radial ray's
+        crossings beyond it, and the nearest chord of its own angular bucket."""
+        px, py = p.x, p.y
+        r = math.hypot(px, py)
         if r == 0.0:
-            return math.inf
-        ux, uy = p.x / r, p.y / r
-        k = int(((math.atan2(p.y, p.x)) % (2.0 * math.pi)) / (2.0 * math.pi) * self.n) % self.n
+            return True, math.inf
+        ux, uy = px / r, py / r
+        k = int((math.atan2(py, px) % (2.0 * math.pi)) / (2.0 * math.pi) * self.n) % self.n
         crossings = 0
-        nearest = math.inf
+        bound = math.inf
         for x0, y0, x1, y1 in self.bins[k]:
-            # Where the chord meets the line through the centre along u: solve o + t·u = a + s·(b − a).
             dx, dy = x1 - x0, y1 - y0
+            ex, ey = px - x0, py - y0
+            ll = dx * dx + dy * dy
+            s = 0.0 if ll == 0.0 else min(1.0, max(0.0, (ex * dx + ey * dy) / ll))
+            d = math.hypot(ex - s * dx, ey - s * dy)
+            if d < bound:
+                bound = d
+            # Where the chord meets the line through the centre along u: solve t·u = a + s·(b − a).
             den = ux * dy - uy * dx
             if den == 0.0:
                 continue
             s_ = (ux * y0 - uy * x0) / den * -1.0
             if not (0.0 <= s_ < 1.0):
                 continue
-            t = (x0 + s_ * dx) * ux + (y0 + s_ * dy) * uy
-            if t <= 0.0:
-                continue
-            if t > r:
+            if (x0 + s_ * dx) * ux + (y0 + s_ * dy) * uy > r:
                 crossings += 1
-            nearest = min(nearest, abs(t - r))
-        return nearest if crossings % 2 == 1 else -nearest
+        return crossings % 2 == 1, bound
+
+    def depth(self, p: Vec, inside_within: float = math.inf, outside_within: float = math.inf) -> float:
+        """The signed distance of p to the outline: positive inside, negative outside.
+
+        Exact when it is under ``inside_within`` inside or ``outside_within`` outside; beyond
+        that, any value at least that far, on the right side.
+        """
+        inside, bound = self.scan(p)
+        if bound == math.inf:
+            return math.inf
+        px, py = p.x, p.y
+        sag = self.sag
+        # Within 3·sag of the nearer of the bound and what is asked for: every chord that can
+        # hold the nearest point, and every chord within 2·sag of the nearest of them.
+        reach = min(bound + sag, inside_within if inside else outside_within) + 3.0 * sag
+        # Every chord that can hold the nearest point: within reach of p, in the cells there.
+        c = self.cell
+        near = math.inf
+        keep = math.inf
+        cells = self.cells
+        found: list[tuple[float, int, float]] = []
+        for gx in range(math.floor((px - reach) / c), math.floor((px + reach) / c) + 1):
+            for gy in range(math.floor((py - reach) / c), math.floor((py + reach) / c) + 1):
+                for x0, y0, dx, dy, j, ta, tb in cells.get((gx, gy), ()):
+                    ex, ey = px - x0, py - y0
+                    ll = dx * dx + dy * dy
+                    s = 0.0 if ll == 0.0 else min(1.0, max(0.0, (ex * dx + ey * dy) / ll))
+                    d = math.hypot(ex - s * dx, ey - s * dy)
+                    if d <= reach and d <= keep:
+                        found.append((d, j, ta + s * (tb - ta)))
+                        if d < near:
+                            near, keep = d, d + 2.0 * sag
+        cap = inside_within if inside else outside_within
+        if near - sag >= cap:
+            # No nearer than asked for: at least that far, on its side.
+            d = max(cap, near - sag)
+            return d if inside else -d
+        best, best_j, best_t = math.inf, 0, 0.0
+        seen: set[int] = set()
+        for d, j, t in sorted(found):
+            if d > near + 2.0 * sag:
+                break
+            if j in seen:
+                continue
+            seen.add(j)
+            seg = self.segments[j]
+            t = segment_foot(seg, p, t)
+            q = seg.point(t)
+            e = math.hypot(px - q.x, py - q.y)
+            if e < best:
+                best, best_j, best_t = e, j, t
+        if best <= 2.0 * sag:
+            # As near as the chords stray from the outline their crossings may err: the side
+            # of the outline at the foot decides.
+            inside = self._left_of(best_j, best_t, p)
+        return best if inside else -best
+
+    def _left_of(self, j: int, t: float, p: Vec) -> bool:
+        """Whether p, whose foot on the outline is segment j at t, lies on the outline's inside.
+
+        Inside a counter-clockwise outline is on the left of its direction.  At a corner (a
+        foot at a segment's end) p is inside a convex corner when it is left of both
+        segments' directions there, and inside a reflex one when it is left of either.
+        """
+        segs = self.segments
+        seg = segs[j]
+        if 0.0 < t < 1.0:
+            q, d = seg.point(t), seg.tangent(t)
+            return self.turn * d.cross(p - q) > 0.0
+        if t <= 0.0:
+            q, t_in, t_out = seg.start, segs[j - 1].tangent(1.0), seg.tangent(0.0)
+        else:
+            q, t_in, t_out = seg.end, seg.tangent(1.0), segs[(j + 1) % len(segs)].tangent(0.0)
+        left_in = self.turn * t_in.cross(p - q) > 0.0
+        left_out = self.turn * t_out.cross(p - q) > 0.0
+        if self.turn * t_in.cross(t_out) >= 0.0:
+            return left_in and left_out
+        return left_in or left_out
+
+    def material_depth(self, p: Vec, internal: bool, floor: float) -> float:
+        """How far p lies inside the gear's material (negative: outside): an external gear's
+        material is inside its toothed outline, a ring's outside it.  Exact where it is above
+        ``floor``; at or below it, any value at or below it."""
+        cap = max(-floor, 0.0)
+        if internal:
+            return -self.depth(p, inside_within=cap)
+        return self.depth(p, outside_within=cap)
+
+
+#: Newton steps for the foot of a point on a cubic, from the nearest chord's parameter: it
+#: converges in 3 or 4; what is left is float noise.
+FOOT_STEPS = 12
+
+
+def segment_foot(seg: Segment, p: Vec, t: float) -> float:
+    """The parameter of the point of ``seg`` nearest p, from a start ``t`` near it.
+
+    A line: the projection, clamped to its ends.  An arc: the polar angle of p about its centre,
+    clamped to its sweep.  A cubic B: Newton on (B − p)·B′ = 0, whose derivative is
+    |B′|² + (B − p)·B″, clamped to [0, 1].
+    """
+    if isinstance(seg, Line):
+        d = seg.end - seg.start
+        ll = d.dot(d)
+        return 0.0 if ll == 0.0 else min(1.0, max(0.0, (p - seg.start).dot(d) / ll))
+    if isinstance(seg, Arc):
+        a = (p - seg.center).angle() - seg.start_angle
+        u = (a % (2.0 * math.pi)) / seg.sweep if seg.sweep > 0 else -((-a) % (2.0 * math.pi)) / seg.sweep
+        if u <= 1.0:
+            return u
+        # Beyond the sweep: the nearer end.
+        return 1.0 if (p - seg.end).norm() < (p - seg.start).norm() else 0.0
+    assert isinstance(seg, Cubic)
+    for _ in range(FOOT_STEPS):
+        b, d1 = seg.point(t), seg.derivative(t)
+        u = 1.0 - t
+        d2 = ((seg.p2 - seg.p1 * 2.0 + seg.p0) * u + (seg.p3 - seg.p2 * 2.0 + seg.p1) * t) * 6.0
+        e = b - p
+        f, df = e.dot(d1), d1.dot(d1) + e.dot(d2)
+        if df <= 0.0:
+            break
+        nt = min(1.0, max(0.0, t - f / df))
+        if abs(nt - t) < 1e-13:
+            t = nt
+            break
+        t = nt
+    return t
+
+
+def chord_sag(seg: Segment, n: int) -> float:
+    """How far ``n`` equal parameter steps' chords may stray from ``seg``.
+
+    A line: 0.  An arc of radius r: a chord of angle δ sags r(1 − cos(δ/2)).  A cubic of
+    control points Q0..Q3: a chord over a parameter step h is within h²·max|B''|/8 of it, and
+    |B''| ≤ 6·max(|Q0 − 2Q1 + Q2|, |Q1 − 2Q2 + Q3|).
+    """
+    if isinstance(seg, Line):
+        return 0.0
+    if isinstance(seg, Arc):
+        return seg.radius * (1.0 - math.cos(min(abs(seg.sweep) / n, math.pi) / 2.0))
+    assert isinstance(seg, Cubic)
+    d1 = (seg.p0 - seg.p1 * 2.0 + seg.p2).norm()
+    d2 = (seg.p1 - seg.p2 * 2.0 + seg.p3).norm()
+    return 6.0 * max(d1, d2) / (8.0 * n * n)
 
 
 def _chord_distance(a: tuple[float, float], b: tuple[float, float]) -> float:
@@ -147,7 +339,7 @@ class Material(Protocol):
     """What :func:`deepest` looks a point up in: an :class:`OutlineIndex`, or a gear's pins
     (gearsvg.assembly.profile_mesh)."""
 
-    def depth(self, p: Vec) -> float: ...
+    def material_depth(self, p: Vec, internal: bool, floor: float) -> float: ...
 
     def depth_bound(self, r: float, internal: bool) -> float: ...
 
@@ -160,30 +352,53 @@ def deepest(
     worst: float,
 ) -> float:
     """max(worst, the deepest of ``points`` in the material of ``index``), each point p placed
-    as turn₂(turn₁(p) + a − b): place = (cos₁, sin₁, a, b, cos₂, sin₂).
+    as turn₂(turn₁(p) + a − b): place = (cos₁, sin₁, a, b, cos₂, sin₂).  The depth is the
+    signed Euclidean distance to the material's boundary (negative: the gap to it).
 
     A point whose ``depth_bound`` is no deeper than ``worst`` cannot raise it and is not looked
-    up: the result is the same as looking up every point.
+    up: the result is the same as looking up every point.  Where the deepest is one of
+    :func:`outline_points`, the curve it was sampled from is searched about it by golden
+    section: between samples two curves come closer than at them.
     """
     c1, s1, a, b, c2, s2 = place
+
+    def placed(p: Vec) -> Vec:
+        # The same operations, in the same order, as rotated(rotated(p, c1, s1) + a - b, c2, s2).
+        x = (p.x * c1 - p.y * s1 + a.x) - b.x
+        y = (p.x * s1 + p.y * c1 + a.y) - b.y
+        return Vec(x * c2 - y * s2, x * s2 + y * c2)
+
+    near: list[tuple[float, Vec, Vec]] = []
     for p in points:
         # The same operations, in the same order, as rotated(rotated(p, c1, s1) + a - b, c2, s2).
         x = (p.x * c1 - p.y * s1 + a.x) - b.x
         y = (p.x * s1 + p.y * c1 + a.y) - b.y
         w = Vec(x * c2 - y * s2, x * s2 + y * c2)
-        if index.depth_bound(math.hypot(w.x, w.y), internal) <= worst:
+        r = math.hypot(w.x, w.y)
+        if index.depth_bound(r, internal) > worst:
+            near.append((-r if internal else r, p, w))
+    # The points nearest the material's centre first (a ring's: farthest), likeliest the
+    # deepest: the others are then looked up only as far as they could still be deeper.
+    near.sort(key=lambda e: e[0])
+    best: Vec | None = None
+    for r, p, w in near:
+        if index.depth_bound(abs(r), internal) <= worst:
             continue
-        worst = max(worst, _depth(index, internal, w))
+        d = index.material_depth(w, internal, worst)
+        if d > worst:
+            worst, best = d, p
+    if isinstance(best, _Probe):
+        for seg, lo, hi in best.around:
+            # The depth changes no faster than the point moves, so over the span it stays above
+            # this floor, and is looked up exactly throughout.
+            floor = worst - 2.0 * max((seg.point(lo) - best).norm(), (seg.point(hi) - best).norm()) - 1e-9
+
+            def shallowness(t: float, seg: Segment = seg, floor: float = floor) -> float:
+                return -index.material_depth(placed(seg.point(t)), internal, floor)
+
+            found = golden_section_min(shallowness, lo, hi, REFINE_STEPS)
+            worst = max(worst, -found.fx)
     return worst
-
-
-def _depth(index: Material, internal: bool, p: Vec) -> float:
-    """How far p lies inside the gear's material (negative: outside).
-
-    An external gear's material is inside its toothed outline; a ring's, outside it.
-    """
-    d = index.depth(p)
-    return -d if internal else d
 
 
 def rotated(p: Vec, c: float, s: float) -> Vec:
@@ -191,12 +406,27 @@ def rotated(p: Vec, c: float, s: float) -> Vec:
     return Vec(p.x * c - p.y * s, p.x * s + p.y * c)
 
 
+class _Probe(Vec):
+    """A point of :func:`outline_points`, with where it was sampled: ``around`` holds the
+    (segment, from, to) parameter spans between it and its neighbouring samples."""
+
+    around: tuple[tuple[Segment, float, float], ...]
+
+
 def outline_points(contour: Contour, per_segment: int = 12) -> list[Vec]:
     """Points along the contour: each line's start, ``per_segment`` per curve."""
     out: list[Vec] = []
-    for seg in contour.segments:
+    segs = contour.segments
+    for j, seg in enumerate(segs):
         n = 1 if isinstance(seg, Line) else per_segment
-        out.extend(seg.point(i / n) for i in range(n))
+        before = segs[j - 1]
+        nb = 1 if isinstance(before, Line) else per_segment
+        for i in range(n):
+            q = seg.point(i / n)
+            p = _Probe(q.x, q.y)
+            ahead = (seg, i / n, min(1.0, (i + 1) / n))
+            p.around = ((seg, (i - 1) / n, ahead[2]),) if i else ((before, 1.0 - 1.0 / nb, 1.0), ahead)
+            out.append(p)
     return out
 
 
@@ -217,6 +447,6 @@ class MeshReport:
     #: What makes them collide, where a warning says it (its cause "tip-interference",
     #: "involute-interference" or "collision"), in the words a refusal quotes; None: no collision.
     collision_cause: Notice | None = None
-    #: The least clearance of the drawn outlines through a pitch (radially, at the sampled
-    #: points and positions): for conjugate flanks the same as laid out, and finer sampled.
+    #: The least clearance of the drawn outlines through a pitch (the Euclidean distance
+    #: between them, at the sampled positions): for conjugate flanks the same as laid out.
     least_gap_mm: float = math.inf

@@ -51,6 +51,10 @@ class _Pins:
         """How far p lies inside the nearest pin (negative: outside them all)."""
         return max(r - (p - c).norm() for c, r in self.pins)
 
+    def material_depth(self, p: Vec, internal: bool, floor: float) -> float:
+        """:meth:`depth`, exact at every point (a pin is a circle: no search)."""
+        return self.depth(p)
+
     def depth_bound(self, r: float, internal: bool) -> float:
         return self.radius - abs(r - self.circle)
 
