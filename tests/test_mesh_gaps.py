@@ -1,0 +1,92 @@
+"""The mesh check's gaps and depths are the true ones: shapely's, on the file as written.
+
+tests/gapcheck.py reads a pair file back and turns its two gears through a pitch of the
+driver; at each of the mesh check's 40 steps shapely gives the least distance between them
+(or the deepest overlap).  The report's least gap through a pitch, and the check's gap at
+rest, must agree with it to 1 µm, for every tooth system: on nearly radial cycloidal flanks a
+gap measured along the radius was once 0.27 mm where it is 0.165 mm.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from pathlib import Path
+
+import pytest
+
+from gearsvg.assembly.involute_mesh import make_pair, overlap_depth
+from gearsvg.assembly.meshing import PairSpec
+from gearsvg.assembly.pair import build_profile_pair, pair_report
+from gearsvg.assembly.profile_mesh import rotation_overlap
+from gearsvg.parts.spec import GearSpec
+from tests.conftest import run
+from tests.gapcheck import bodies, sweep
+
+#: How closely the reported gap must match shapely's (mm): 1 µm.
+AGREE_MM = 1e-3
+#: The mesh check's steps through one pitch of the driver.
+STEPS = 40
+
+CASES = [
+    pytest.param(
+        ["-m", "2", "-z", "20", "--mate", "40"],
+        lambda: make_pair(GearSpec(module_mm=2, teeth=20), 40),
+        id="involute-20-40",
+    ),
+    pytest.param(
+        ["--profile", "cycloidal", "-m", "0.8", "-z", "60", "--mate", "8"],
+        lambda: build_profile_pair("cycloidal", 0.8, 60, 8),
+        id="cycloidal-60-8",
+    ),
+    pytest.param(
+        ["--profile", "cycloidal", "-m", "0.8", "-z", "60", "--mate", "8", "--backlash", "0.01"],
+        lambda: build_profile_pair("cycloidal", 0.8, 60, 8, backlash_mm=0.01),
+        id="cycloidal-60-8-backlash-0.01",
+    ),
+    pytest.param(
+        [
+            *("--profile", "cycloidal", "-m", "0.8", "-z", "60", "--mate", "8"),
+            *("--addendum-form", "ogive", "--backlash", "0.04", "--allow-collision"),
+        ],
+        lambda: build_profile_pair("cycloidal", 0.8, 60, 8, addendum_form="ogive", backlash_mm=0.04),
+        id="ogive-60-8-colliding",
+    ),
+    pytest.param(
+        ["--profile", "lantern", "-m", "1", "-z", "40", "--mate", "8"],
+        lambda: build_profile_pair("lantern", 1, 40, 8),
+        id="lantern-40-8",
+    ),
+]
+
+
+def _at_rest(pair: PairSpec) -> float:
+    """The mesh check's signed gap as laid out (minus its depth)."""
+    if pair.pinion.system.needs_mate:
+        return -rotation_overlap(pair, 2)[0]
+    return -overlap_depth(pair, 0.0)
+
+
+@pytest.mark.parametrize(("args", "make"), CASES)
+def test_reported_gaps_are_shapelys_on_the_written_file(
+    args: list[str], make: Callable[[], PairSpec]
+) -> None:
+    pair = make()
+    r = run("pair", *args, "--format", "svg", "-o", "-")
+    assert r.code == 0, r.err
+    driver, driven = bodies(r.data, pair.pinion.teeth)
+    true = sweep(driver, driven, pair.pinion.teeth, pair.mate.teeth, pair.center_distance_mm, STEPS)
+    assert _at_rest(pair) == pytest.approx(true[0], abs=AGREE_MM)
+    assert pair_report(pair).least_gap_mm == pytest.approx(min(true), abs=AGREE_MM)
+
+
+def test_outlines_closer_than_a_cut_needs_are_refused(tmp_path: Path) -> None:
+    """With 0.5 µm of backlash the 60/8 cycloidal pair's outlines lie 0.2 µm apart (0.0059 mm
+    measured along the radius): under the 0.004 mm (0.005·m) a cut needs, refused."""
+    out = tmp_path / "p.svg"
+    args = ["--profile", "cycloidal", "-m", "0.8", "-z", "60", "--mate", "8", "--backlash", "0.0005"]
+    r = run("pair", *args, "-o", str(out))
+    assert r.code == 1 and not out.exists()
+    assert "lie 0.000196 mm apart as laid out, under the 0.004 mm (0.005·m)" in r.err
+    info = run("info", *args)
+    assert info.code == 0, info.err
+    assert "least gap through a pitch       0.0002 mm" in info.out
