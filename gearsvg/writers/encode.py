@@ -6,16 +6,30 @@ never loads ezdxf (and numpy).  This module imports only the geometry and the ba
 
 from __future__ import annotations
 
+import math
 import re
 from typing import TYPE_CHECKING, NamedTuple
 
-from gearsvg.numfmt import DEFAULT_DECIMALS
+from gearsvg.errors import GeometryError, Notice, Opt
+from gearsvg.numfmt import DEFAULT_DECIMALS, fmt_mm
 
 if TYPE_CHECKING:
     from gearsvg.geometry import Drawing, Motion
     from gearsvg.writers.svg import SvgOptions
 
-__all__ = ["EncodeOptions", "encode", "encode_animation", "is_colour"]
+__all__ = [
+    "MIN_WRITTEN_STEPS",
+    "EncodeOptions",
+    "encode",
+    "encode_animation",
+    "is_colour",
+    "unwritable_contour",
+]
+
+#: Fewest steps of the written precision (10⁻ᵈ mm) a cut contour must span: rounding moves its
+#: points by up to 0.71 of a step, so a smaller one is written as a few points on each other
+#: (a 1 nm bore at 5 decimals is "M 0 0 L 0 0 L 0 0 Z"), or a shape it is not.
+MIN_WRITTEN_STEPS = 10
 
 #: ``#rgb`` or ``#rrggbb``.
 _HEX_COLOUR = re.compile(r"#(?:[0-9a-fA-F]{3}){1,2}")
@@ -60,9 +74,39 @@ def svg_options(options: EncodeOptions) -> SvgOptions:
     )
 
 
+def unwritable_contour(drawing: Drawing, decimals: int) -> GeometryError | None:
+    """Why ``drawing`` cannot be written to ``decimals``: a cut contour (a hole, a pin, a part)
+    spans fewer than MIN_WRITTEN_STEPS steps of 10⁻ᵈ mm across; or None.  The one rule for
+    every command: each file is written through :func:`encode`."""
+    from gearsvg.geometry import Drawing
+
+    least = MIN_WRITTEN_STEPS * 10.0**-decimals
+    for c in drawing.contours:
+        x0, y0, x1, y1 = Drawing((c,)).bounds()
+        size = max(x1 - x0, y1 - y0)
+        if size < least:
+            need = math.ceil(math.log10(MIN_WRITTEN_STEPS / size)) if size > 0.0 else None
+            more = f" to {need}" if need is not None and need > decimals else ""
+            return GeometryError(
+                Notice(
+                    "unwritable",
+                    f"a cut contour {fmt_mm(size)} mm across is smaller than {MIN_WRITTEN_STEPS} steps "
+                    f"({fmt_mm(least)} mm) of the written precision ({decimals} decimals): its points "
+                    "would be written onto each other; make the hole or part larger, or raise ",
+                    Opt("precision"),
+                    more,
+                )
+            )
+    return None
+
+
 def encode(drawing: Drawing, fmt: str, options: EncodeOptions | None = None) -> bytes:
-    """The bytes of ``drawing`` as ``fmt`` ("svg" or "dxf")."""
+    """The bytes of ``drawing`` as ``fmt`` ("svg" or "dxf"); a drawing the precision cannot
+    hold (:func:`unwritable_contour`) raises its GeometryError."""
     options = options or EncodeOptions()
+    refusal = unwritable_contour(drawing, options.precision)
+    if refusal is not None:
+        raise refusal
     if fmt == "svg":
         from gearsvg.writers.svg import to_svg
 
