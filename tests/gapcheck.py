@@ -37,30 +37,39 @@ def _centroid(points: np.ndarray) -> np.ndarray:
     return np.array([c.x, c.y])
 
 
-def bodies(data: bytes, driver_teeth: int) -> tuple[Body, Body]:
+def bodies(data: bytes, driver_teeth: int, pins: int) -> tuple[Body, Body]:
     """The driver and the driven gear of a pair file, each centred on its own axle.
 
-    The driver is the toothed outline of ``driver_teeth`` teeth; a gear drawn as a disc of pin
-    holes is the holes' circles about their mean.
+    The driver is the toothed outline of ``driver_teeth`` teeth, the driven gear that of
+    ``pins`` teeth; a driven gear drawn as a disc of pin holes is its ``pins`` circles about
+    their mean.
     """
     outs = [o.points for o in svg_outlines(data, SAG_MM)]
-    toothed = [p for p in outs if _teeth(p) >= 3]
-    small = [p for p in outs if _teeth(p) < 3]
-    driver = next(p for p in toothed if _teeth(p) == driver_teeth)
-    others = [p for p in toothed if p is not driver]
+    # The largest outline of each tooth count (a small circle's count is noise).
+    outs.sort(key=lambda p: -float(np.ptp(p[:, 0])))
+    driver = next(p for p in outs if _teeth(p) == driver_teeth)
+    others = [p for p in outs if p is not driver and _teeth(p) == pins and not _circle(p)]
+    small = [p for p in outs if p is not driver]
     c1 = _centroid(driver)
     d = Body([driver - c1], Polygon(driver - c1))
     if others:
         c2 = _centroid(others[0])
         driven = Body([others[0] - c2], Polygon(others[0] - c2))
     else:
-        # A lantern's pins: the small circles (not the disc's rim), about their mean.
-        radii = [float(np.ptp(p[:, 0])) for p in small]
-        pins = [p for p, r in zip(small, radii, strict=True) if r < min(radii) * 1.5]
-        c2 = np.mean([_centroid(p) for p in pins], axis=0)
-        rings = [p - c2 for p in pins]
+        # A lantern's pins: ``pins`` circles of one size (not the disc's rim or bore), about
+        # their mean.
+        size = [round(float(np.ptp(p[:, 0])), 4) for p in small]
+        ring_pins = [p for p, w in zip(small, size, strict=True) if size.count(w) >= pins][:pins]
+        c2 = np.mean([_centroid(p) for p in ring_pins], axis=0)
+        rings = [p - c2 for p in ring_pins]
         driven = Body(rings, shapely.union_all([Polygon(r) for r in rings]))
     return d, driven
+
+
+def _circle(points: np.ndarray) -> bool:
+    """Whether the outline is a circle (its radius from its centroid varies by under 0.1 %)."""
+    r = np.hypot(*(points - _centroid(points)).T)
+    return bool(np.ptp(r) < 1e-3 * r.mean())
 
 
 def _teeth(points: np.ndarray) -> int:

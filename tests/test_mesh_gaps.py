@@ -13,14 +13,18 @@ from collections.abc import Callable
 from pathlib import Path
 
 import pytest
+from hypothesis import example, given, note
+from hypothesis import strategies as st
 
 from gearsvg.assembly.involute_mesh import make_pair, overlap_depth
 from gearsvg.assembly.meshing import PairSpec
-from gearsvg.assembly.pair import build_profile_pair, pair_report
+from gearsvg.assembly.pair import TOUCH_GAP_PER_MODULE, build_profile_pair, pair_report
 from gearsvg.assembly.profile_mesh import rotation_overlap
 from gearsvg.parts.spec import GearSpec
-from tests.conftest import run
+from tests.conftest import property_settings, run
 from tests.gapcheck import bodies, sweep
+from tests.properties_common import assume_built
+from tests.readback import svg_outlines
 
 #: How closely the reported gap must match shapely's (mm): 1 µm.
 AGREE_MM = 1e-3
@@ -73,7 +77,7 @@ def test_reported_gaps_are_shapelys_on_the_written_file(
     pair = make()
     r = run("pair", *args, "--format", "svg", "-o", "-")
     assert r.code == 0, r.err
-    driver, driven = bodies(r.data, pair.pinion.teeth)
+    driver, driven = bodies(r.data, pair.pinion.teeth, pair.mate.teeth)
     true = sweep(driver, driven, pair.pinion.teeth, pair.mate.teeth, pair.center_distance_mm, STEPS)
     assert _at_rest(pair) == pytest.approx(true[0], abs=AGREE_MM)
     assert pair_report(pair).least_gap_mm == pytest.approx(min(true), abs=AGREE_MM)
@@ -90,3 +94,49 @@ def test_outlines_closer_than_a_cut_needs_are_refused(tmp_path: Path) -> None:
     info = run("info", *args)
     assert info.code == 0, info.err
     assert "least gap through a pitch       0.0002 mm" in info.out
+
+
+@st.composite
+def mesh_cases(draw: st.DrawFn) -> tuple[str, float, int, int, float]:
+    """(tooth system, module, driver's teeth, driven's, backlash in mm) of a pair in mesh."""
+    profile = draw(st.sampled_from(["involute", "cycloidal", "ogive", "lantern"]))
+    m = draw(st.sampled_from([0.5, 0.8, 1.0, 2.0]))
+    if profile == "involute":
+        z, mate = draw(st.integers(12, 40)), draw(st.integers(12, 60))
+    else:
+        z, mate = draw(st.integers(24, 80)), draw(st.integers(6, 12))
+    backlash = round(m * draw(st.sampled_from([0.02, 0.04, 0.08])), 4)
+    return profile, m, z, mate, backlash
+
+
+@pytest.mark.slow(30)
+@property_settings("pair")
+@given(mesh_cases())
+@example(("lantern", 0.5, 24, 6, 0.01))
+def test_every_pair_drawn_keeps_its_reported_gap(case: tuple[str, float, int, int, float]) -> None:
+    """Whatever pair is drawn, in any tooth system: read back, no two cut paths lie closer than
+    the refusal threshold (0.005·m), and the least gap through a pitch the mesh check reports
+    (and, colliding, minus its depth) is shapely's on the file to 1 µm."""
+    profile, m, z, mate, backlash = case
+    system = ["--profile", "cycloidal", "--addendum-form", "ogive"] if profile == "ogive" else []
+    if profile in ("cycloidal", "lantern"):
+        system = ["--profile", profile]
+    args = [*system, "-m", str(m), "-z", str(z), "--mate", str(mate), "--backlash", str(backlash)]
+    r = run("pair", *args, "--allow-collision", "--format", "svg", "-o", "-")
+    assume_built(r.code, r.err)
+    if profile == "involute":
+        pair = make_pair(GearSpec(module_mm=m, teeth=z), mate, backlash)
+    else:
+        form = {"addendum_form": "ogive"} if profile == "ogive" else {}
+        pair = build_profile_pair(
+            "lantern" if profile == "lantern" else "cycloidal", m, z, mate, backlash_mm=backlash, **form
+        )
+    rep = pair_report(pair)
+    if rep.collision_mm == 0.0:
+        rings = [o.ring() for o in svg_outlines(r.data, 1e-4)]
+        least = min(a.distance(b) for i, a in enumerate(rings) for b in rings[i + 1 :])
+        assert least >= TOUCH_GAP_PER_MODULE * m
+    driver, driven = bodies(r.data, z, mate)
+    true = sweep(driver, driven, z, mate, pair.center_distance_mm, STEPS)
+    note(f"reported {rep.least_gap_mm}, shapely {min(true)}")
+    assert rep.least_gap_mm == pytest.approx(min(true), abs=AGREE_MM)
