@@ -72,24 +72,26 @@ def test_pair_that_cannot_turn_fails_and_writes_nothing(tmp_path: Path) -> None:
     r = run("pair", "-m", "5", "-z", "30", "--mate", "36", "--internal", "-o", str(out))
     assert r.code == 1
     assert r.err.strip().splitlines() == [r.err.strip().splitlines()[-1]]  # one line, no warnings
-    assert r.err.startswith("Error: the drawn gears collide: their outlines overlap by 0.0835 mm as laid out")
+    # The depth along the outlines' normal (it was 0.0835 mm along the radius).
+    assert r.err.startswith("Error: the drawn gears collide: their outlines overlap by 0.0384 mm as laid out")
     assert not out.exists()
 
 
 COLLISIONS = [
     pytest.param(
         ["-m", "1", "-z", "24", "--mate", "36", "--internal", "-a", "14.5"],
-        "by up to 0.0679 mm as they turn (involute interference: the ring's tip reaches past",
+        # Depths along the outlines' normal (along the radius: 0.0679, 0.3751 and 0.0835 mm).
+        "by up to 0.0188 mm as they turn (involute interference: the ring's tip reaches past",
         id="ring-24-36-14.5deg",
     ),
     pytest.param(
         ["-m", "1", "-z", "12", "--mate", "20", "--internal", "-a", "14.5"],
-        "by up to 0.3751 mm as they turn (involute interference",
+        "by up to 0.1125 mm as they turn (involute interference",
         id="ring-12-20-14.5deg",
     ),
     pytest.param(
         ["-m", "5", "-z", "30", "--mate", "36", "--internal"],
-        "overlap by 0.0835 mm as laid out",
+        "overlap by 0.0384 mm as laid out",
         id="ring-30-36",
     ),
 ]
@@ -322,11 +324,14 @@ def test_a_batch_entry_names_the_gear_with_the_pair_s_advice(tmp_path: Path) -> 
 
 
 def test_a_collision_with_no_tooth_form_at_fault_gives_its_fix_first(tmp_path: Path) -> None:
-    """Two equal cycloidal wheels with the standard's backlash clash as they turn: the refusal
-    says to raise the backlash before it offers --allow-collision, and that backlash draws."""
+    """The 60/8 pair with the ogive addendum and 0.04 mm backlash clashes as it turns (by 3.5 µm
+    along the normal): the refusal says to raise the backlash before it offers
+    --allow-collision, and that backlash draws.  (Two equal 12-tooth wheels with no backlash,
+    once this case, only touch: their depth along the normal is under the tolerance.)"""
     out = tmp_path / "p.svg"
-    args = ["pair", "--profile", "cycloidal", "-m", "0.5", "-z", "12", "--mate", "12"]
-    r = run(*args, "-o", str(out))
+    args = ["pair", "--profile", "cycloidal", "-m", "0.8", "-z", "60", "--mate", "8"]
+    args += ["--addendum-form", "ogive"]
+    r = run(*args, "--backlash", "0.04", "-o", str(out))
     assert r.code == 1 and not out.exists()
     assert r.err.rstrip().endswith("; raise --backlash, or give --allow-collision to draw them anyway"), r.err
     r = run(*args, "--backlash", "0.1", "-o", str(out))
