@@ -8,8 +8,9 @@ import pytest
 
 from gearsvg.errors import GeometryError
 from gearsvg.profiles import involute_tooth
+from gearsvg.profiles.involute_root import arc_clears, root_parameters
 from gearsvg.profiles.involute_spec import InvoluteSpec
-from gearsvg.profiles.involute_tooth import arc_clears, choose_root, compared_root, root_parameters
+from gearsvg.profiles.involute_tooth import choose_root, compared_root
 
 #: (teeth, pressure angle °, shift, dedendum, addendum, backlash per mm of module): both
 #: answers, undercut and not, the standard and other proportions, and the cases where the

@@ -33,8 +33,9 @@ import math
 from collections.abc import Callable
 from functools import lru_cache
 from math import comb
+from typing import NamedTuple
 
-from gearsvg.geometry import Arc, Cubic, Segment, Vec
+from gearsvg.geometry import Arc, Cubic, Segment, Vec, polar, rotation
 from gearsvg.geometry.fitting import (
     MINIMAX_GRID,
     ORDERS,
@@ -351,3 +352,35 @@ def biarc_ratio(theta0: float, theta1: float) -> float:
 @lru_cache(maxsize=4096)
 def _biarc_error(theta0: float, theta1: float) -> float:
     return balanced_biarc(UNIT_INVOLUTE, theta0, theta1)[1]
+
+
+class Flank(NamedTuple):
+    """The involute drawn on the lower side, in the gear frame.
+
+    The standard involute of base radius ``base_radius``, turned to start at polar angle
+    ``origin`` (unwinding CCW), drawn for roll angles θ_lo ≤ θ ≤ θ_hi.
+    """
+
+    base_radius: float
+    origin: float
+    theta_lo: float
+    theta_hi: float
+
+    def point(self, theta: float) -> Vec:
+        return rotation(self.origin)(involute_point(self.base_radius, theta))
+
+    def tangent(self, theta: float) -> Vec:
+        """Unit tangent (cos θ, sin θ), turned: the way θ grows, away from the base circle."""
+        return rotation(self.origin)(involute_tangent(theta))
+
+    def error(self, p: Vec, theta: float) -> float:
+        """:meth:`deviation`, as gearsvg.geometry.fitting.ExactCurve has it (no foot to find)."""
+        return self.deviation(p)
+
+    def normal(self, theta: float) -> Vec:
+        """Unit normal (sin θ, −cos θ), turned: away from the base-circle contact point."""
+        return polar(1.0, self.origin + theta - math.pi / 2.0)
+
+    def deviation(self, p: Vec) -> float:
+        """Signed normal distance of p from this involute (positive along :meth:`normal`)."""
+        return deviation(p, self.base_radius, self.origin, 1)

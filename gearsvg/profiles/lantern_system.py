@@ -201,7 +201,7 @@ class LanternSystem:
         if command == "gear" and values.get("mate") is not None:
             if choose_role(values.get("role"), values["teeth"], values["mate"]) == "wheel":
                 why = (
-                    "it counts the lantern's discs, and this gear is its wheel (the lantern is --role pinion)"
+                    "it counts the lantern's discs, and this gear is its wheel, not the lantern (role pinion)"
                 )
                 found.append(("plates", why))
             else:
