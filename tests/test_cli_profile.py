@@ -29,7 +29,7 @@ import numpy as np
 import pytest
 import shapely
 
-from tests.conftest import cli_bytes, subprocess_env
+from tests.conftest import cli_bytes, run, subprocess_env
 from tests.dxfio import read_dxf
 from tests.readback import SVG_NS, Outline, dxf_outlines, rounding_mm, svg_outlines
 
@@ -499,3 +499,26 @@ def test_holes_and_spokes_are_cut(args: list[str], contours: int, fmt: str) -> N
         for q in polys[i + 1 :]:
             if body not in (p, q):
                 assert p.distance(q) > 0.1
+
+
+@pytest.mark.parametrize(
+    "gear",
+    [
+        ["--profile", "cycloidal", "-m", "0.8", "-z", "8", "--mate", "60"],
+        ["--profile", "lantern", "-m", "1", "-z", "40", "--mate", "8"],
+    ],
+    ids=["cycloidal-pinion", "lantern-wheel"],
+)
+def test_gears_backlash_0_is_none_as_pairs_and_infos_is(gear: list[str]) -> None:
+    """Backlash means one thing everywhere: gear's default is the system's own (the standard's,
+    as pair and info draw it), and --backlash 0 is no backlash, as pair and info have it (a
+    cycloidal wheel is π/2·m thick either way: the standard's backlash is its pinion's)."""
+    default = run("gear", *gear)
+    none = run("gear", *gear, "--backlash", "0")
+    assert default.code == 0 and none.code == 0, (default.err, none.err)
+    assert none.data != default.data
+    help_text = " ".join(run("gear", "--help").out.split())
+    assert (
+        "default: 0; another tooth system's own (BS 978-2's thin leaves, a lantern wheel's 0.04·m)"
+        in help_text
+    )

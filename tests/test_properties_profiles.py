@@ -136,7 +136,7 @@ def check_wheel_flanks(case: ProfileCase, data: bytes, fmt: str, points: np.ndar
         tooth = math.pi / 2 * m - case.backlash / 2
         dist = distance_to_epicycloid(q[band], big, m * case.mate / 4, -tooth / (2 * big)) - d
     else:
-        jt = case.backlash or 0.04 * m
+        jt = case.backlash  # given always, 0 included: none
         pin_r = (case.pin_diameter or math.pi * m / 2) / 2
         dist = distance_to_epicycloid(q[band], big, m * case.mate / 2, -math.pi / z + jt / (2 * big)) - (
             pin_r - d

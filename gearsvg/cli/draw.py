@@ -63,7 +63,12 @@ Examples:
 """,
 )
 @gear_options
-@option("backlash")
+@option(
+    "backlash",
+    default=None,
+    show_default=False,
+    default_text="0; another tooth system's own (BS 978-2's thin leaves, a lantern wheel's 0.04·m)",
+)
 @hub_options
 @drawing_options
 @output_options
@@ -91,7 +96,7 @@ def gear(
     shift: float | str,
     root: str,
     rack_tip_coef: float | None,
-    backlash_mm: float,
+    backlash_mm: float | None,
     # The body.
     bore_mm: float | None,
     flat_mm: float | None,

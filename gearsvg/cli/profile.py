@@ -138,7 +138,8 @@ def build_gear(
     hub: HubSpec | None = None,
 ) -> GearSpec:
     """The gear of ``system`` that a command draws, designed for a mate of ``mate`` teeth where
-    the system needs one: its teeth from the system's spec (a backlash of 0: the standard's),
+    the system needs one: its teeth from the system's spec (a backlash of None: the system's
+    own, the standard's; 0: none, as a pair and info have it),
     its body from the bore, the hub and, where the system takes it, a ring's outer diameter.
     A shift of ``auto`` is the least shift without undercut (gearsvg.profiles.rackcut.auto_shift)."""
     from gearsvg.parts.spec import GearSpec
@@ -161,7 +162,7 @@ def build_gear(
             module_mm=module_mm,
             teeth=teeth,
             mate_teeth=mate,
-            backlash_mm=backlash_mm or None,
+            backlash_mm=backlash_mm,
             tolerance_mm=tolerance_mm,
             curves=curves,
             **options,
