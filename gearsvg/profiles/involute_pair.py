@@ -147,7 +147,7 @@ def shifts_for_distance(
     backlash_by: str,
     internal: bool,
 ) -> tuple[float, float]:
-    """(x1, x2) that mesh at ``distance_mm`` with backlash jt, split as the README says.
+    """(x1, x2) that mesh at ``distance_mm`` with backlash jt, split as docs/pairs.md says.
 
     cos α' = a·cos α / A.  External: x1 + x2 = (t + 2a(inv α' − inv α) − jt)/(2m·tan α); ring:
     x2 − x1 = (jt + 2a(inv α' − inv α) − t)/(2m·tan α), where t = jt when the teeth are thinned

@@ -479,7 +479,7 @@ def choose_root(spec: InvoluteSpec) -> str:
     mate's tips sweep no deeper.  So the arc root is kept only where it removes at least as
     much material as the rack would (its profile never on the space side of the generated
     one); otherwise, and always for small or undercut gears, the root is generated.  Rings
-    keep the arc (see the README).
+    keep the arc (docs/gears.md, "Tooth forms").
 
     The answer is that of :func:`compared_root`, which draws both roots and compares them.
     Where :func:`arc_clears` proves, from the exact curves alone, that the comparison finds the

@@ -259,7 +259,7 @@ def _with_r12_units(text: str) -> str:
 
     Without them Inkscape's DXF import, told to read the scale from the file, takes an R12 file
     for inches (25.4 times too large), and LibreCAD and ezdxf report it unitless.  All three
-    read the variables from R12 and report no error; AutoCAD was not tested (README, "DXF
+    read the variables from R12 and report no error; AutoCAD was not tested (docs/output.md, "DXF
     flavours").  Nothing is added if ezdxf ever writes them itself.
     """
     head = "  0\nSECTION\n  2\nHEADER\n"
