@@ -267,18 +267,29 @@ def test_every_page_is_in_the_manual_and_linked_from_the_readme() -> None:
         assert name == "index.md" or f"]({page})" in README, page
 
 
-def test_the_manual_builds_in_strict_mode(tmp_path: Path) -> None:
-    """``mkdocs build --strict``: a broken link or anchor, a missing picture or a page left out
-    of the navigation fails.  Without MkDocs (the docs extra) it is skipped, or fails with CI set."""
+def mkdocs_command() -> list[str] | None:
+    """How to run MkDocs: this Python's (the docs extra), else the program GEARSVG_MKDOCS names
+    (.ci/run's own environment's, since the Quick start makes a fresh one for the tests) or the
+    one on PATH; None where there is none."""
     try:
         import mkdocs  # noqa: F401
     except ImportError:
+        program = os.environ.get("GEARSVG_MKDOCS") or shutil.which("mkdocs")
+        return [program] if program else None
+    return [sys.executable, "-m", "mkdocs"]
+
+
+def test_the_manual_builds_in_strict_mode(tmp_path: Path) -> None:
+    """``mkdocs build --strict``: a broken link or anchor, a missing picture or a page left out
+    of the navigation fails.  Without MkDocs (the docs extra) it is skipped, or fails with CI set."""
+    mkdocs = mkdocs_command()
+    if mkdocs is None:
         why = "mkdocs is not installed; install: python3 -m pip install '.[docs]'"
         if in_ci():
             pytest.fail(f"{why} (CI is set: the manual must build)", pytrace=False)
         pytest.skip(why)
     r = subprocess.run(
-        [sys.executable, "-m", "mkdocs", "build", "--strict", "--quiet", "-d", str(tmp_path / "site")],
+        [*mkdocs, "build", "--strict", "--quiet", "-d", str(tmp_path / "site")],
         cwd=ROOT,
         capture_output=True,
         text=True,

@@ -37,6 +37,7 @@ __all__ = [
     "DRAWN_POINT_ERROR_PER_MODULE",
     "ROOT_CHOICE_TOLERANCE_PER_MODULE",
     "arc_clears",
+    "arc_fillet_top",
     "polar_profile",
     "profile_interpolator",
     "root_parameters",
@@ -73,6 +74,19 @@ def root_parameters(spec: InvoluteSpec) -> tuple[int, float, float, float, float
         spec.rho_f,
         spec.rack_tip,
     )
+
+
+def arc_fillet_top(
+    nominal: Flank, theta_s: float, on_involute: bool, rf: float, rho: float, beta_b: float
+) -> tuple[Vec, Vec]:
+    """The arc root's fillet top and its centre: on the involute at roll angle θs (the centre
+    ρ along its normal), or, below the base circle, on the radial line at polar angle −β_b,
+    the fillet of radius ρ tangent to the root circle rf: top at √((rf + ρ)² − ρ²)."""
+    if on_involute:
+        top = nominal.point(theta_s)
+        return top, top + nominal.normal(theta_s) * rho
+    top = polar(math.sqrt((rf + rho) ** 2 - rho * rho), -beta_b)
+    return top, polar(rf + rho, -beta_b - math.asin(rho / (rf + rho)))
 
 
 @lru_cache(maxsize=256)
@@ -142,12 +156,7 @@ def arc_clears(
     if theta_s >= theta_a:
         return False
     nominal = Flank(rb, -beta_b, theta_s, theta_a)
-    if on_involute:
-        top = nominal.point(theta_s)
-        centre = top + nominal.normal(theta_s) * rho
-    else:
-        top = polar(math.sqrt((rf + rho) ** 2 - rho * rho), -beta_b)
-        centre = polar(rf + rho, -beta_b - math.asin(rho / (rf + rho)))
+    top, centre = arc_fillet_top(nominal, theta_s, on_involute, rf, rho, beta_b)
     nodes: list[tuple[float, float]] = []
     if rho > 0.0:
         nodes += polar_profile([Arc.between(centre * (rf / centre.norm()), top, centre, rho, ccw=False)])

@@ -51,6 +51,7 @@ from gearsvg.profiles.involute import (
 from gearsvg.profiles.involute_root import (
     ROOT_CHOICE_TOLERANCE_PER_MODULE,
     arc_clears,
+    arc_fillet_top,
     polar_profile,
     profile_interpolator,
     root_parameters,
@@ -331,12 +332,7 @@ def _external_half(spec: InvoluteSpec, d: float) -> tuple[list[Segment], Flank, 
     cubics = flank_segments(flank, spec)
     flank_start = cubics[0].start
     # The nominal fillet top, and its outward normal (the radial line's, below the base).
-    if on_involute:
-        top = nominal.point(theta_s)
-        centre = top + nominal.normal(theta_s) * rho
-    else:
-        top = polar(math.sqrt((rf + rho) ** 2 - rho * rho), -beta_b)
-        centre = polar(rf + rho, -beta_b - math.asin(rho / (rf + rho)))
+    top, centre = arc_fillet_top(nominal, theta_s, on_involute, rf, rho, beta_b)
     fillet_top = flank_start if (on_involute and d == 0.0) else top + nominal.normal(theta_s) * d
 
     segs: list[Segment] = []
