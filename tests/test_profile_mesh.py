@@ -160,13 +160,12 @@ def test_the_sweep_looks_at_every_point_that_can_reach_the_mate(
     name: str, monkeypatch: pytest.MonkeyPatch
 ) -> None:
     """The sweep keeps only the points that can come near the other gear as they turn, and skips
-    those whose depth bound, or depth at an earlier position plus how far they have moved since
-    (deepest's ``seen``), cannot raise the worst: the same answer, to the bit, as looking at
-    every point of both outlines, all of them looked up at every position.  (The driven gear's
-    points were once chosen near the driver's centre as if the driven gear were not turned as it
-    is drawn, on its far side: the 60/8 pinion's roots were never looked at, and the least gap
-    read 0.318 mm where it is 0.270 mm.)"""
-    from gearsvg.assembly import meshing, profile_mesh
+    those whose depth bound cannot raise the worst: the same answer, to the bit, as looking at
+    every point of both outlines, all of them looked up.  (The driven gear's points were once
+    chosen near the driver's centre as if the driven gear were not turned as it is drawn, on its
+    far side: the 60/8 pinion's roots were never looked at, and the least gap read 0.318 mm
+    where it is 0.270 mm.)"""
+    from gearsvg.assembly import profile_mesh
     from gearsvg.assembly.meshing import OutlineIndex
 
     profile, m, z, mate, kw = PAIRS[name]
@@ -181,5 +180,4 @@ def test_the_sweep_looks_at_every_point_that_can_reach_the_mate(
     # No point skipped by its depth bound either, in an outline or in pins.
     monkeypatch.setattr(OutlineIndex, "depth_bound", lambda self, r, internal: math.inf)
     monkeypatch.setattr(profile_mesh._Pins, "depth_bound", lambda self, r, internal: math.inf)
-    monkeypatch.setattr(meshing, "SEEN_MARGIN_MM", math.inf)
     assert profile_mesh.rotation_overlap(pair) == quick

@@ -32,7 +32,6 @@ from gearsvg.assembly.meshing import (
     MeshReport,
     OutlineIndex,
     PairSpec,
-    Seen,
     deepest,
     outline_points,
     rotated,
@@ -163,9 +162,6 @@ class _Mesh:
             d = (rotated(q, c0, s0) + mate_c - pin_c).norm()
             if d <= reach + r * mate_turn + shift:
                 self.mate_points.append(q)
-        # What every position turned through looks up bounds the next ones (deepest's seen).
-        self.pin_seen: Seen = [None] * len(self.pin_points)
-        self.mate_seen: Seen = [None] * len(self.mate_points)
 
 
 @lru_cache(maxsize=8)
@@ -195,12 +191,12 @@ def _overlap(mesh: _Mesh, t: float, extra: float = 0.0, shift: float = 0.0) -> f
     pin_c = mesh.pin_c + Vec(shift, 0.0)
     ct, st = math.cos(t), math.sin(t)
     cu, su = math.cos(-u), math.sin(-u)
-    place = (ct, st, pin_c, mesh.mate_c, cu, su)
-    worst = deepest(mesh.pin_points, place, mesh.mate_profile, pair.internal, -math.inf, mesh.pin_seen)
+    worst = deepest(
+        mesh.pin_points, (ct, st, pin_c, mesh.mate_c, cu, su), mesh.mate_profile, pair.internal, -math.inf
+    )
     cti, sti = math.cos(-t), math.sin(-t)
     cuf, suf = math.cos(u), math.sin(u)
-    place = (cuf, suf, mesh.mate_c, pin_c, cti, sti)
-    return deepest(mesh.mate_points, place, mesh.pin_profile, False, worst, mesh.mate_seen)
+    return deepest(mesh.mate_points, (cuf, suf, mesh.mate_c, pin_c, cti, sti), mesh.pin_profile, False, worst)
 
 
 def overlap_depth(pair: PairSpec, pinion_turn: float, mate_extra: float = 0.0, shift: float = 0.0) -> float:

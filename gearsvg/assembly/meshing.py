@@ -28,7 +28,6 @@ __all__ = [
     "MeshReport",
     "OutlineIndex",
     "PairSpec",
-    "Seen",
     "deepest",
     "outline_points",
     "rotated",
@@ -412,15 +411,6 @@ def _chord_distance(a: tuple[float, float], b: tuple[float, float]) -> float:
     return math.hypot(a[0] + s * dx, a[1] + s * dy)
 
 
-#: What :func:`deepest` keeps of each point between the positions of a sweep: None (not looked
-#: up yet) or (the depth found, or the floor it lay below; where it was placed, x and y).
-Seen = list[tuple[float, float, float] | None]
-
-#: How much deeper than ``seen`` bounds it a point must be able to lie to be looked up: far
-#: above the float noise of a depth (1e-13 mm on a 1 m gear), far below anything it decides.
-SEEN_MARGIN_MM = 1e-9
-
-
 class Material(Protocol):
     """What :func:`deepest` looks a point up in: an :class:`OutlineIndex`, or a gear's pins
     (gearsvg.assembly.profile_mesh)."""
@@ -436,18 +426,13 @@ def deepest(
     index: Material,
     internal: bool,
     worst: float,
-    seen: Seen | None = None,
 ) -> float:
     """max(worst, the deepest of ``points`` in the material of ``index``), each point p placed
     as turn₂(turn₁(p) + a − b): place = (cos₁, sin₁, a, b, cos₂, sin₂).  The depth is the
     signed Euclidean distance to the material's boundary (negative: the gap to it).
 
     A point whose ``depth_bound`` is no deeper than ``worst`` cannot raise it and is not looked
-    up: the result is the same as looking up every point.  Nor is one that ``seen`` bounds:
-    where a sweep passes the same list for the same points in the same material, it keeps each
-    point's last depth looked up (or the floor it was found below) and where it was placed, and
-    a depth d found at q bounds the depth at q' by d + |q' − q|, since a signed distance
-    changes no faster than the point moves.  Where the deepest is one of
+    up: the result is the same as looking up every point.  Where the deepest is one of
     :func:`outline_points`, the curve it was sampled from is searched about it by golden
     section: between samples two curves come closer than at them.
     """
@@ -462,9 +447,9 @@ def deepest(
     ax, ay, bx, by = a.x, a.y, b.x, b.y
     bound = index.depth_bound
     hypot = math.hypot
-    #: (sort key, depth bound, point, placed x, placed y, its place in ``points``)
-    near: list[tuple[float, float, Vec, float, float, int]] = []
-    for i, p in enumerate(points):
+    #: (sort key, depth bound, point, placed x, placed y)
+    near: list[tuple[float, float, Vec, float, float]] = []
+    for p in points:
         px, py = p
         # The same operations, in the same order, as rotated(rotated(p, c1, s1) + a - b, c2, s2).
         x = (px * c1 - py * s1 + ax) - bx
@@ -473,24 +458,16 @@ def deepest(
         r = hypot(wx, wy)
         most = bound(r, internal)
         if most > worst:
-            near.append((-r if internal else r, most, p, wx, wy, i))
+            near.append((-r if internal else r, most, p, wx, wy))
     # The points nearest the material's centre first (a ring's: farthest), likeliest the
     # deepest: the others are then looked up only as far as they could still be deeper.
     near.sort(key=itemgetter(0))
     best: Vec | None = None
     lookup = index.material_depth
-    for _, most, p, wx, wy, i in near:
+    for _, most, p, wx, wy in near:
         if most <= worst:
             continue
-        if seen is not None:
-            last = seen[i]
-            if last is not None and last[0] + hypot(wx - last[1], wy - last[2]) + SEEN_MARGIN_MM <= worst:
-                continue
-            d = lookup(Vec(wx, wy), internal, worst)
-            # Above the floor the depth itself; at or below it, the floor bounds it.
-            seen[i] = (d if d > worst else worst, wx, wy)
-        else:
-            d = lookup(Vec(wx, wy), internal, worst)
+        d = lookup(Vec(wx, wy), internal, worst)
         if d > worst:
             worst, best = d, p
     if isinstance(best, _Probe):

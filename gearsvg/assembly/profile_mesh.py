@@ -19,7 +19,6 @@ from gearsvg.assembly.meshing import (
     MeshReport,
     OutlineIndex,
     PairSpec,
-    Seen,
     deepest,
     outline_points,
 )
@@ -76,14 +75,10 @@ class _Body:
         ]
 
     def deepest(
-        self,
-        points: list[Vec],
-        place: tuple[float, float, Vec, Vec, float, float],
-        worst: float,
-        seen: Seen | None = None,
+        self, points: list[Vec], place: tuple[float, float, Vec, Vec, float, float], worst: float
     ) -> float:
         """max(worst, the deepest of ``points`` placed as gearsvg.assembly.involute_mesh.deepest does)."""
-        return deepest(points, place, self.material, False, worst, seen)
+        return deepest(points, place, self.material, False, worst)
 
 
 class _Pair:
@@ -101,9 +96,6 @@ class _Pair:
         driver_c = Vec(-a * math.cos(u0), a * math.sin(u0))
         self.driver = _Body(d1, self.mate_c, d2.tip_radius_mm + 2.0 * m, 2.0 * math.pi / d1.teeth)
         self.driven = _Body(d2, driver_c, d1.tip_radius_mm + 2.0 * m, 2.0 * math.pi / d2.teeth)
-        # What every position looked at bounds the next ones (deepest's seen).
-        self.driver_seen: Seen = [None] * len(self.driver.points)
-        self.driven_seen: Seen = [None] * len(self.driven.points)
 
     def mate_turn(self, t: float) -> float:
         pair = self.pair
@@ -116,10 +108,8 @@ class _Pair:
         ct, st, cu, su = math.cos(t), math.sin(t), math.cos(u), math.sin(u)
         origin = Vec(0.0, 0.0)
         # Driver points into the driven gear's frame, then the driven gear's into the driver's.
-        place = (ct, st, origin, self.mate_c, cu, -su)
-        worst = self.driven.deepest(self.driver.points, place, -math.inf, self.driver_seen)
-        place = (cu, su, self.mate_c, origin, ct, -st)
-        return self.driver.deepest(self.driven.points, place, worst, self.driven_seen)
+        worst = self.driven.deepest(self.driver.points, (ct, st, origin, self.mate_c, cu, -su), -math.inf)
+        return self.driver.deepest(self.driven.points, (cu, su, self.mate_c, origin, ct, -st), worst)
 
 
 def rotation_overlap(pair: PairSpec, steps: int = 40) -> tuple[float, float]:
