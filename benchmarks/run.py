@@ -30,7 +30,8 @@ It prints a Markdown table, with PASS or MISS against each target, and the machi
   run), and the SVG half (target: 6 ms) and DXF half of it, and where it goes in-process;
 * the time against tooth count (10 to 10000), the marginal time per tooth, and whether it
   grows linearly (targets: the 10000-tooth SVG in at most 5 times ``import click, svgwrite``,
-  and the DXF's time per tooth from 3000 to 10000 at most 1.15 times that from 1000 to 3000);
+  and the DXF's time per tooth from 3000 to 10000 at most 1.15 times that from 1000 to 3000,
+  from rounds of those three sizes alone, as many as the start-up's);
 * a cycloidal wheel, a lantern pair and a cycloidal drive's disc beside the involute gear;
 * the peak memory (maximum resident set) of the 10000-tooth gear;
 * the train searches (``gearsvg train``'s listing, in-process): the goldens' and a four-stage
@@ -455,11 +456,14 @@ def main(argv: Sequence[str] | None = None) -> int:
         envs_of = {"": ENV}
         if args.baseline is not None:
             envs_of[str(args.baseline)] = child_env(args.baseline.resolve())
-        work_rows(row, cwd, envs_of, gears, teeth_counts, heavy_runs, warm=not args.quick)
+        work_rows(row, cwd, envs_of, gears, teeth_counts, heavy_runs, not args.quick, runs)
         train_rows(row, cwd, heavy_runs, args.quick)
 
     print_table(rows)
-    print(f"\nMachine: {machine()}. Medians of {runs} runs ({heavy_runs} for batches and sizes).")
+    print(
+        f"\nMachine: {machine()}. Medians of {runs} runs "
+        f"({heavy_runs} for batches and sizes; {runs} for the DXF's growth)."
+    )
     return 0
 
 
@@ -507,11 +511,14 @@ def work_rows(
     teeth_counts: Sequence[int],
     runs: int,
     warm: bool,
+    growth_runs: int,
 ) -> None:
     """The rows of batches, large gears, the tooth systems and peak memory, for this checkout
-    and, in the same interleaved rounds, each other one in ``envs`` (name: environment)."""
+    and, in the same interleaved rounds, each other one in ``envs`` (name: environment); the
+    DXF's growth from ``growth_runs`` rounds of its own."""
     batch_rows(row, cwd, envs, gears, runs, warm)
     size_rows(row, cwd, envs, teeth_counts, runs, warm)
+    growth_rows(row, cwd, envs, teeth_counts[-3:], growth_runs, warm)
     in_process_growth_rows(row, cwd, envs, teeth_counts)
     system_rows(row, cwd, envs, runs, warm)
     memory_rows(row, cwd, envs, teeth_counts[-1])
@@ -644,19 +651,62 @@ def size_rows(
                     target,
                     result,
                 )
+            if fmt == "dxf":
+                continue  # its growth has rounds of its own (growth_rows)
             last, before = teeth_counts[-1], teeth_counts[-2]
             lo = teeth_counts[-3]
             growth, growth_cpu = growth_of(per), growth_of(per_cpu)
-            cpu_note = "noise" if growth_cpu is None else f"{growth_cpu:.2f}"
-            if fmt == "dxf" and growth_cpu is not None:
-                cpu_note += f", {verdict(growth_cpu <= LINEAR_SLACK)}"
             row(
                 f"{fmt.upper()} growth: per tooth from {before} to {last} ÷ from {lo} to {before}{at(name)}",
                 "noise" if growth is None else f"{growth:.2f}",
-                f"1 is linear; CPU time: {cpu_note}",
-                f"≤ {LINEAR_SLACK}" if fmt == "dxf" else "",
-                verdict(growth is not None and growth <= LINEAR_SLACK) if fmt == "dxf" else "",
+                f"1 is linear; CPU time: {'noise' if growth_cpu is None else f'{growth_cpu:.2f}'}",
             )
+
+
+def growth_rows(
+    row: Row, cwd: Path, envs: dict[str, dict[str, str]], counts: Sequence[int], runs: int, warm: bool
+) -> None:
+    """The DXF's growth in whole processes, from rounds of its three sizes alone.
+
+    The time per tooth from ``counts[1]`` to ``counts[2]`` over that from ``counts[0]`` to
+    ``counts[1]``: from 1000 to 3000 teeth a process takes some 50 ms more, which the scatter
+    of a start-up (a few ms to tens of ms) unsettles in the few rounds the sizes table runs, so
+    this ratio has rounds of its own, as many as the start-up's, interleaved.
+    """
+    lo, before, last = counts
+    cmds: dict[str, Sequence[str]] = {}
+    cmd_envs: dict[str, dict[str, str]] = {}
+    for name in envs:
+        for z in counts:
+            cmds[key(name, z)] = gearsvg("gear", "-m", "1", "-z", str(z), "-o", "big.dxf")
+            cmd_envs[key(name, z)] = envs[name]
+    times, cpus = timed(cmds, runs, cwd, warm, cmd_envs)
+    for name in envs:
+
+        def per_tooth(of: dict[str, float], a: int, b: int, name: str = name) -> float:
+            return (of[key(name, b)] - of[key(name, a)]) / (b - a)
+
+        def growth_of(of: dict[str, float]) -> float | None:
+            """None where either step is negative, which is noise and no ratio."""
+            first, second = per_tooth(of, lo, before), per_tooth(of, before, last)
+            return second / first if first > 0 and second > 0 else None
+
+        growth, growth_cpu = growth_of(times), growth_of(cpus)
+        wall_steps = (per_tooth(times, lo, before) * 1e6, per_tooth(times, before, last) * 1e6)
+        cpu_steps = (per_tooth(cpus, lo, before) * 1e6, per_tooth(cpus, before, last) * 1e6)
+        steps = "{:.0f} then {:.0f} µs per tooth ({:.0f} then {:.0f} in CPU time)"
+        steps = steps.format(*wall_steps, *cpu_steps)
+        cpu_note = "noise"
+        if growth_cpu is not None:
+            cpu_note = f"{growth_cpu:.2f}, {verdict(growth_cpu <= LINEAR_SLACK)}"
+        row(
+            f"DXF growth: per tooth from {before} to {last} ÷ from {lo} to {before}, "
+            f"{runs} rounds of its own{at(name)}",
+            "noise" if growth is None else f"{growth:.2f}",
+            f"1 is linear; {steps}; CPU time: {cpu_note}",
+            f"≤ {LINEAR_SLACK}",
+            verdict(growth is not None and growth <= LINEAR_SLACK),
+        )
 
 
 def in_process_growth_rows(
