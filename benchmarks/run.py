@@ -140,6 +140,22 @@ def timed(
 ) -> tuple[dict[str, float], dict[str, float]]:
     """Median wall and CPU times of each command, the runs of all commands interleaved (each
     command in the environment ``envs`` gives it, else this checkout's)."""
+    wall, cpu = rounds(cmds, runs, cwd, warm, envs)
+    return (
+        {k: statistics.median(v) for k, v in wall.items()},
+        {k: statistics.median(v) for k, v in cpu.items()},
+    )
+
+
+def rounds(
+    cmds: dict[str, Sequence[str]],
+    runs: int,
+    cwd: Path,
+    warm: bool = True,
+    envs: dict[str, dict[str, str]] | None = None,
+) -> tuple[dict[str, list[float]], dict[str, list[float]]]:
+    """Each run's wall and CPU time of each command, round by round: in each round every
+    command runs once, one after another."""
     envs = envs or {}
     wall: dict[str, list[float]] = {k: [] for k in cmds}
     cpu: dict[str, list[float]] = {k: [] for k in cmds}
@@ -150,10 +166,28 @@ def timed(
             w, _, u = run_once(c, cwd, envs.get(k, ENV))
             wall[k].append(w)
             cpu[k].append(u)
-    return (
-        {k: statistics.median(v) for k, v in wall.items()},
-        {k: statistics.median(v) for k, v in cpu.items()},
-    )
+    return wall, cpu
+
+
+def growth(lo: tuple[int, float], mid: tuple[int, float], hi: tuple[int, float]) -> float | None:
+    """The time per tooth from ``mid`` to ``hi`` over that from ``lo`` to ``mid``, each a
+    (teeth, seconds); None where either step is not positive, which is noise and no ratio."""
+    first = (mid[1] - lo[1]) / (mid[0] - lo[0])
+    second = (hi[1] - mid[1]) / (hi[0] - mid[0])
+    return second / first if first > 0 and second > 0 else None
+
+
+def median_growth(counts: Sequence[int], times: Sequence[Sequence[float]]) -> float | None:
+    """The median of each round's own :func:`growth` (``times[i][r]``: round r's time at
+    ``counts[i]``); None when most rounds' are noise.
+
+    This machine changes pace now and then (a run of a thousand teeth takes 39 ms for a
+    while, then 63 ms), and a ratio of medians whose sizes fell on different paces means
+    nothing; the three runs of a round come within a second of each other, on one pace.
+    """
+    found = [growth(*zip(counts, r, strict=True)) for r in zip(*times, strict=True)]
+    kept = [g for g in found if g is not None]
+    return statistics.median(kept) if 2 * len(kept) > len(found) else None
 
 
 #: What each floor imports, and the same imports as gearsvg makes them: with the collector
@@ -232,18 +266,19 @@ from gearsvg.parts.gear import gear_part
 from gearsvg.parts.spec import GearSpec
 from gearsvg.writers.encode import encode
 
-fmt, counts = sys.argv[1], [int(z) for z in sys.argv[2:]]
+fmt, counts = sys.argv[1], [int(z) for z in sys.argv[3:]]
 curves = "arc" if fmt == "dxf" else "cubic"
-out = {}
-for z in counts[:1] + counts:  # the first again: a warm-up
-    best = float("inf")
-    for _ in range(3):
+out = {z: [] for z in counts}
+for r in range(-1, int(sys.argv[2])):  # round -1: a warm-up
+    for z in counts:
         t = time.process_time()
         encode(Drawing.of_parts([gear_part(GearSpec(module_mm=1, teeth=z, curves=curves))]), fmt)
-        best = min(best, time.process_time() - t)
-    out[z] = best
+        if r >= 0:
+            out[z].append(time.process_time() - t)
 print(json.dumps(out))
 """
+#: Rounds of :data:`SIZE_PROBE`: each draws and encodes the three sizes once.
+SIZE_PROBE_ROUNDS = 5
 
 
 #: The train searches timed: the goldens' (samples/cases.txt) and a four-stage π search,
@@ -666,12 +701,12 @@ def size_rows(
 def growth_rows(
     row: Row, cwd: Path, envs: dict[str, dict[str, str]], counts: Sequence[int], runs: int, warm: bool
 ) -> None:
-    """The DXF's growth in whole processes, from rounds of its three sizes alone.
+    """The DXF's growth in whole processes, from rounds of its three sizes alone: the median
+    of each round's own growth (:func:`median_growth`).
 
-    The time per tooth from ``counts[1]`` to ``counts[2]`` over that from ``counts[0]`` to
-    ``counts[1]``: from 1000 to 3000 teeth a process takes some 50 ms more, which the scatter
-    of a start-up (a few ms to tens of ms) unsettles in the few rounds the sizes table runs, so
-    this ratio has rounds of its own, as many as the start-up's, interleaved.
+    From 1000 to 3000 teeth a process takes some 50 ms more, which the scatter of a start-up
+    (a few ms to tens of ms) unsettles in the few rounds the sizes table runs, so this ratio
+    has rounds of its own, as many as the start-up's.
     """
     lo, before, last = counts
     cmds: dict[str, Sequence[str]] = {}
@@ -680,32 +715,28 @@ def growth_rows(
         for z in counts:
             cmds[key(name, z)] = gearsvg("gear", "-m", "1", "-z", str(z), "-o", "big.dxf")
             cmd_envs[key(name, z)] = envs[name]
-    times, cpus = timed(cmds, runs, cwd, warm, cmd_envs)
+    walls, cpus = rounds(cmds, runs, cwd, warm, cmd_envs)
     for name in envs:
+        wall = [walls[key(name, z)] for z in counts]
+        cpu = [cpus[key(name, z)] for z in counts]
+        g, g_cpu = median_growth(counts, wall), median_growth(counts, cpu)
 
-        def per_tooth(of: dict[str, float], a: int, b: int, name: str = name) -> float:
-            return (of[key(name, b)] - of[key(name, a)]) / (b - a)
+        def per_tooth(of: list[list[float]], a: int, b: int) -> float:
+            """The step's time per tooth (µs), from the medians."""
+            ta, tb = (statistics.median(of[counts.index(z)]) for z in (a, b))
+            return (tb - ta) / (b - a) * 1e6
 
-        def growth_of(of: dict[str, float]) -> float | None:
-            """None where either step is negative, which is noise and no ratio."""
-            first, second = per_tooth(of, lo, before), per_tooth(of, before, last)
-            return second / first if first > 0 and second > 0 else None
-
-        growth, growth_cpu = growth_of(times), growth_of(cpus)
-        wall_steps = (per_tooth(times, lo, before) * 1e6, per_tooth(times, before, last) * 1e6)
-        cpu_steps = (per_tooth(cpus, lo, before) * 1e6, per_tooth(cpus, before, last) * 1e6)
-        steps = "{:.0f} then {:.0f} µs per tooth ({:.0f} then {:.0f} in CPU time)"
-        steps = steps.format(*wall_steps, *cpu_steps)
-        cpu_note = "noise"
-        if growth_cpu is not None:
-            cpu_note = f"{growth_cpu:.2f}, {verdict(growth_cpu <= LINEAR_SLACK)}"
+        w1, w2 = per_tooth(wall, lo, before), per_tooth(wall, before, last)
+        c1, c2 = per_tooth(cpu, lo, before), per_tooth(cpu, before, last)
+        steps = f"{w1:.0f} then {w2:.0f} µs per tooth ({c1:.0f} then {c2:.0f} in CPU time)"
+        cpu_note = "noise" if g_cpu is None else f"{g_cpu:.2f}, {verdict(g_cpu <= LINEAR_SLACK)}"
         row(
             f"DXF growth: per tooth from {before} to {last} ÷ from {lo} to {before}, "
             f"{runs} rounds of its own{at(name)}",
-            "noise" if growth is None else f"{growth:.2f}",
-            f"1 is linear; {steps}; CPU time: {cpu_note}",
+            "noise" if g is None else f"{g:.2f}",
+            f"1 is linear; the median of the rounds' own; medians {steps}; CPU time: {cpu_note}",
             f"≤ {LINEAR_SLACK}",
-            verdict(growth is not None and growth <= LINEAR_SLACK),
+            verdict(g is not None and g <= LINEAR_SLACK),
         )
 
 
@@ -713,26 +744,28 @@ def in_process_growth_rows(
     row: Row, cwd: Path, envs: dict[str, dict[str, str]], teeth_counts: Sequence[int]
 ) -> None:
     """Each writer's growth in CPU time in-process (:data:`SIZE_PROBE`): the steadiest
-    evidence of how it scales, where whole processes add their start-up's noise."""
-    counts = [str(z) for z in teeth_counts[-3:]]
-    lo, before, last = teeth_counts[-3:]
+    evidence of how it scales, where whole processes add their start-up's noise; the median
+    of each round's own growth (:func:`median_growth`)."""
+    counts = teeth_counts[-3:]
+    lo, before, last = counts
     for name, env in envs.items():
         for fmt in ("svg", "dxf"):
-            cmd = [sys.executable, "-c", SIZE_PROBE, fmt, *counts]
+            cmd = [sys.executable, "-c", SIZE_PROBE, fmt, str(SIZE_PROBE_ROUNDS), *map(str, counts)]
             probe = subprocess.run(cmd, cwd=cwd, env=env, capture_output=True, text=True)
             if probe.returncode != 0:
                 raise SystemExit(f"probe failed:\n{probe.stderr}")
-            t = {int(k): v for k, v in json.loads(probe.stdout).items()}
+            runs = {int(k): v for k, v in json.loads(probe.stdout).items()}
+            t = {z: statistics.median(runs[z]) for z in counts}
             a, b = (t[before] - t[lo]) / (before - lo), (t[last] - t[before]) / (last - before)
-            growth = b / a if a > 0 and b > 0 else None
+            g = median_growth(counts, [runs[z] for z in counts])
             row(
                 f"  in-process, CPU time: {fmt.upper()} drawn and encoded, "
                 f"{lo} / {before} / {last} teeth{at(name)}",
-                " / ".join(ms(t[z]) for z in (lo, before, last)),
-                f"{a * 1e6:.0f} then {b * 1e6:.0f} µs per tooth: growth "
-                + ("noise" if growth is None else f"{growth:.2f}"),
+                " / ".join(ms(t[z]) for z in counts),
+                f"medians of {SIZE_PROBE_ROUNDS} rounds, {a * 1e6:.0f} then {b * 1e6:.0f} µs per tooth; "
+                "growth, the median of the rounds' own: " + ("noise" if g is None else f"{g:.2f}"),
                 f"≤ {LINEAR_SLACK}" if fmt == "dxf" else "",
-                verdict(growth is not None and growth <= LINEAR_SLACK) if fmt == "dxf" else "",
+                verdict(g is not None and g <= LINEAR_SLACK) if fmt == "dxf" else "",
             )
 
 

@@ -84,3 +84,48 @@ def test_batch_only_and_a_baseline_beside_it() -> None:
     )
     assert all("× an empty ezdxf document written to memory" in line for line in each)
     assert lines[-1].startswith("Machine: ")
+
+
+def _run_module():  # type: ignore[no-untyped-def]
+    """benchmarks/run.py as a module (benchmarks/ is no package)."""
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location("benchmark_run", ROOT / "benchmarks" / "run.py")
+    assert spec is not None and spec.loader is not None
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+#: Times (s) of 1000, 3000 and 10000 teeth: a machine's two paces (a fast one, and one 1.6 ×
+#: slower) and a linear cost of 39 µs a tooth (fast) above a fixed 0.2 s start.
+FAST = (0.239, 0.317, 0.590)
+SLOW = (0.382, 0.507, 0.944)
+
+
+@pytest.mark.parametrize(
+    ("rounds", "expected"),
+    [
+        ([FAST] * 5, 1.0),
+        ([FAST, SLOW, FAST, SLOW, FAST], 1.0),
+        # The medians of the sizes are 0.382, 0.317 and 0.944 s: their first step is negative,
+        # no ratio at all.
+        ([FAST, SLOW, FAST, SLOW, (SLOW[0], FAST[1], SLOW[2])], 1.0),
+        ([(0.3, 0.3, 0.6)] * 3 + [FAST] * 2, None),  # most rounds' first step is no step at all
+        ([(0.2, 0.3, 0.9)] * 5, (0.6 / 7000) / (0.1 / 2000)),
+    ],
+    ids=["one-pace", "alternating", "pace-changes-within-a-round", "noise", "slower-second-step"],
+)
+def test_growth_is_the_median_of_each_rounds_own(
+    rounds: list[tuple[float, ...]], expected: float | None
+) -> None:
+    """The growth target's ratio: each round's own (1000, 3000 and 10000 teeth run within a
+    second), then their median, so that a change of the machine's pace between rounds does not
+    make a ratio of times measured at different paces."""
+    run = _run_module()
+    times = [list(col) for col in zip(*rounds, strict=True)]
+    got = run.median_growth((1000, 3000, 10000), times)
+    if expected is None:
+        assert got is None
+    else:
+        assert got == pytest.approx(expected, abs=0.02)
