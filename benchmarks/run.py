@@ -27,7 +27,8 @@ It prints a Markdown table, with PASS or MISS against each target, and the machi
   reports for the ``gearsvg`` modules, summed (median of interleaved runs), and their count;
 * the marginal time of one more 17-tooth gear in a ``batch`` of 100, written as SVG and as DXF
   (target: at most 2.5 times an empty ezdxf document written to memory, measured in the same
-  run), and the SVG half (target: 6 ms) and DXF half of it, and where it goes in-process;
+  run: the median of each round's own ratio, its document timed in-process in that round),
+  and the SVG half (target: 6 ms) and DXF half of it, and where it goes in-process;
 * the time against tooth count (10 to 10000), the marginal time per tooth, and whether it
   grows linearly (targets: the 10000-tooth SVG in at most 5 times ``import click, svgwrite``,
   and the DXF's time per tooth from 3000 to 10000 at most 1.15 times that from 1000 to 3000,
@@ -572,30 +573,58 @@ def batch_rows(
         "one dxf": batch_file(cwd / "one-dxf.toml", 1, ("dxf",)),
     }
     cmds = {key(name, k): gearsvg("batch", str(p)) for name in envs for k, p in files.items()}
-    t, c = timed(cmds, runs, cwd, warm, {key(name, k): envs[name] for name in envs for k in files})
+    cmd_envs = {key(name, k): envs[name] for name in envs for k in files}
+    # Round by round: the batches once each, then the in-process probe in each checkout, whose
+    # empty ezdxf document is the target's divisor, measured on the pace of the same round.
+    walls: dict[str, list[float]] = {k: [] for k in cmds}
+    cpus: dict[str, list[float]] = {k: [] for k in cmds}
+    probe_rounds: dict[str, list[dict[str, float]]] = {name: [] for name in envs}
+    for r in range(runs):
+        w, u = rounds(cmds, 1, cwd, warm and r == 0, cmd_envs)
+        for k in cmds:
+            walls[k] += w[k]
+            cpus[k] += u[k]
+        for name, env in envs.items():
+            probe = subprocess.run(
+                [sys.executable, "-c", PROBE, str(gears)], cwd=cwd, env=env, capture_output=True, text=True
+            )
+            if probe.returncode != 0:
+                raise SystemExit(f"probe failed:\n{probe.stderr}")
+            probe_rounds[name].append(json.loads(probe.stdout))
+    t = {k: statistics.median(v) for k, v in walls.items()}
+    c = {k: statistics.median(v) for k, v in cpus.items()}
+    probes = {
+        name: {k: statistics.median(p[k] for p in got) for k in got[0]} for name, got in probe_rounds.items()
+    }
 
     def per_gear(times: dict[str, float], name: str, many: str, one: str) -> float:
         return (times[key(name, many)] - times[key(name, one)]) / (gears - 1)
 
-    probes = {}
-    for name, env in envs.items():
-        probe = subprocess.run(
-            [sys.executable, "-c", PROBE, str(gears)], cwd=cwd, env=env, capture_output=True, text=True
+    def times_over_empty(of: dict[str, list[float]], name: str, empty_key: str) -> float:
+        """The median of each round's own ratio of one more gear (SVG + DXF) to its document."""
+        return statistics.median(
+            (of[key(name, "many")][r] - of[key(name, "one")][r])
+            / (gears - 1)
+            / probe_rounds[""][r][empty_key]
+            for r in range(runs)
         )
-        if probe.returncode != 0:
-            raise SystemExit(f"probe failed:\n{probe.stderr}")
-        probes[name] = json.loads(probe.stdout)
+
     empty, empty_cpu = probes[""]["ezdxf empty"], probes[""]["ezdxf empty cpu"]
     for name in envs:
         both, both_cpu = per_gear(t, name, "many", "one"), per_gear(c, name, "many", "one")
+        ratio, ratio_cpu = (
+            times_over_empty(walls, name, "ezdxf empty"),
+            times_over_empty(cpus, name, "ezdxf empty cpu"),
+        )
         row(
             f"`batch`: each more 17-tooth gear, SVG + DXF ({gears} gears){at(name)}",
             ms(both),
             f"{ms(t[key(name, 'one')])} for one gear, {ms(t[key(name, 'many')])} for {gears}; "
-            f"{both / empty:.1f} × an empty ezdxf document written to memory ({ms(empty)}); "
-            f"CPU time: {ms(both_cpu)}, {both_cpu / empty_cpu:.1f} × the document's ({ms(empty_cpu)})",
-            f"≤ {BATCH_FLOOR_TIMES} × that ({ms(BATCH_FLOOR_TIMES * empty)})",
-            verdict(both <= BATCH_FLOOR_TIMES * empty),
+            f"{ratio:.1f} × an empty ezdxf document written to memory ({ms(empty)}), the median of "
+            f"the rounds' own ratios; CPU time: {ms(both_cpu)}, {ratio_cpu:.1f} × the document's "
+            f"({ms(empty_cpu)})",
+            f"≤ {BATCH_FLOOR_TIMES} × that",
+            verdict(ratio <= BATCH_FLOOR_TIMES),
         )
         svg, svg_cpu = per_gear(t, name, "svg", "one svg"), per_gear(c, name, "svg", "one svg")
         row(

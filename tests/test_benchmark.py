@@ -46,6 +46,8 @@ def test_quick_benchmark_prints_its_table() -> None:
     # Beside each work target, its measurement in CPU time too, from the same runs.
     batch = next(line for line in lines if line.startswith("| `batch`: each more"))
     assert re.search(r"CPU time: -?\d+\.\d ms, -?\d+\.\d × the document's", batch), batch
+    # Its ratio from each round's own document, measured on the pace of the same round.
+    assert "the median of the rounds' own ratios" in batch, batch
     svg_only = next(line for line in lines if line.startswith("|   SVG only |"))
     assert re.search(r"\| CPU time: -?\d+\.\d ms \((PASS|MISS) in CPU time\)", svg_only), svg_only
     big = next(line for line in lines if line.startswith("| `gearsvg gear -m 1 -z 100 -o big.svg` |"))
