@@ -32,7 +32,8 @@ It prints a Markdown table, with PASS or MISS against each target, and the machi
 * the time against tooth count (10 to 10000), the marginal time per tooth, and whether it
   grows linearly (targets: the 10000-tooth SVG in at most 5 times ``import click, svgwrite``,
   and the DXF's time per tooth from 3000 to 10000 at most 1.15 times that from 1000 to 3000,
-  from rounds of those three sizes alone, as many as the start-up's);
+  from rounds of those three sizes alone, twice as many as the start-up's, the median of the
+  rounds' own ratios);
 * a cycloidal wheel, a lantern pair and a cycloidal drive's disc beside the involute gear;
 * the peak memory (maximum resident set) of the 10000-tooth gear;
 * the train searches (``gearsvg train``'s listing, in-process): the goldens' and a four-stage
@@ -492,13 +493,14 @@ def main(argv: Sequence[str] | None = None) -> int:
         envs_of = {"": ENV}
         if args.baseline is not None:
             envs_of[str(args.baseline)] = child_env(args.baseline.resolve())
-        work_rows(row, cwd, envs_of, gears, teeth_counts, heavy_runs, not args.quick, runs)
+        growth_rounds = GROWTH_ROUNDS * runs
+        work_rows(row, cwd, envs_of, gears, teeth_counts, heavy_runs, not args.quick, growth_rounds)
         train_rows(row, cwd, heavy_runs, args.quick)
 
     print_table(rows)
     print(
         f"\nMachine: {machine()}. Medians of {runs} runs "
-        f"({heavy_runs} for batches and sizes; {runs} for the DXF's growth)."
+        f"({heavy_runs} for batches and sizes; {GROWTH_ROUNDS * runs} rounds for the DXF's growth)."
     )
     return 0
 
@@ -511,6 +513,12 @@ BATCH_FLOOR_TIMES = 2.5
 BATCH_SVG_S = 0.006
 #: The 10000-tooth SVG in at most this many times ``import click, svgwrite``.
 BIG_SVG_FLOOR_TIMES = 5.0
+#: Rounds of the DXF's growth of its own, per start-up run: each round's ratio scatters by
+#: about a quarter (its first step, 1000 to 3000 teeth, is some 70 ms of two whole processes
+#: that scatter by 10 ms or more each), so that the median of 15 rounds scatters by some 8 %
+#: and that of 30 by some 6 %, against a target 15 % above linear.
+GROWTH_ROUNDS = 2
+
 #: Growth counts as linear while the time per tooth from 3000 to 10000 teeth is at most this
 #: many times that from 1000 to 3000 (the DXF's target; the SVG's is shown beside it).
 LINEAR_SLACK = 1.15
@@ -735,7 +743,7 @@ def growth_rows(
 
     From 1000 to 3000 teeth a process takes some 50 ms more, which the scatter of a start-up
     (a few ms to tens of ms) unsettles in the few rounds the sizes table runs, so this ratio
-    has rounds of its own, as many as the start-up's.
+    has rounds of its own, twice as many as the start-up's (:data:`GROWTH_ROUNDS`).
     """
     lo, before, last = counts
     cmds: dict[str, Sequence[str]] = {}

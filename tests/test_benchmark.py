@@ -55,7 +55,7 @@ def test_quick_benchmark_prints_its_table() -> None:
     growth = next(line for line in lines if line.startswith("| DXF growth:"))
     assert "CPU time: " in growth, growth
     # The DXF's growth from rounds of its own three sizes, each step per tooth beside it.
-    assert ", 1 rounds of its own |" in growth, growth
+    assert ", 2 rounds of its own |" in growth, growth
     assert re.search(r"-?\d+ then -?\d+ µs per tooth \(-?\d+ then -?\d+ in CPU time\)", growth), growth
     assert sum(line.startswith("| DXF growth:") for line in lines) == 1
     assert any("a batch's atomic write" in line for line in lines)
