@@ -179,38 +179,74 @@ class MirroredCurve(NamedTuple):
 
 
 def _foot(curve: Epicycloid, px: float, py: float, t: float) -> float:
-    """:meth:`Epicycloid.foot` of (px, py): gearsvg.geometry.search.newton_root on its residual,
-    written out in one loop (the same steps, the same operations in the same order, so the
-    same bits), as it runs in every fit's innermost loop."""
+    """:meth:`Epicycloid.foot` of (px, py), by :func:`_foot_function`."""
+    return _foot_function(curve)(px, py, t)
+
+
+def _foot_function(curve: Epicycloid) -> Callable[[float, float, float], float]:
+    """foot(px, py, t): gearsvg.geometry.search.newton_root on :meth:`Epicycloid.foot`'s
+    residual, written out in one loop (the same steps, the same operations in the same order,
+    so the same bits), as it runs in every fit's innermost loop.
+
+    Each step is a function of t alone, so once t comes back to a value t_j it had, the steps
+    repeat, and the iterate after FOOT_ITERATIONS steps is known.  newton_root looks the
+    revisit up among all earlier values; here only the two-step cycle (t_i = t_{i−2}, the
+    one a converged iteration falls into) is looked for, and a longer cycle runs on to
+    FOOT_ITERATIONS steps: the same iterate, and so the same float, without a table per step.
+    """
     rate = curve.turn_rate
     # v(t) as speed() has it, and the frame as _frame has it.
     big, rho = curve.pitch_radius, curve.rolling_radius
     k, w = 2.0 * (big + rho), 2.0 * rho
     kf, a = big + rho, curve.origin
     kv = kf / rho
-    sin, cos = math.sin, math.cos
-    tol = EPICYCLOID_STEP_TOLERANCE
-    # newton_root's cycle: once t comes back to a value it had, the steps repeat.
-    seen: dict[float, int] = {}
-    path: list[float] = []
-    for i in range(FOOT_ITERATIONS):
-        j = seen.get(t)
-        if j is not None and t != 0.0:
-            return path[j + (FOOT_ITERATIONS - j) % (i - j)]
-        seen[t] = i
-        path.append(t)
-        phi = a + rate * t
-        c, s = cos(phi), sin(phi)
-        u, v = a + t, a + kv * t
-        dx, dy = (kf * cos(u) - rho * cos(v)) - px, (kf * sin(u) - rho * sin(v)) - py
-        dh = k * sin(big * t / w) + rate * (-dx * s + dy * c)
-        if dh <= 0.0:
-            break
-        step = (dx * c + dy * s) / dh
-        t -= step
-        if abs(step) <= tol * (1.0 + abs(t)):
-            break
-    return t
+    n = FOOT_ITERATIONS
+
+    # The constants as defaults: locals in the loop, not closure cells.
+    def foot(
+        px: float,
+        py: float,
+        t: float,
+        rate: float = rate,
+        big: float = big,
+        rho: float = rho,
+        k: float = k,
+        w: float = w,
+        kf: float = kf,
+        a: float = a,
+        kv: float = kv,
+        n: int = n,
+        tol: float = EPICYCLOID_STEP_TOLERANCE,
+        sin: Callable[[float], float] = math.sin,
+        cos: Callable[[float], float] = math.cos,
+    ) -> float:
+        back1 = back2 = math.nan  # t one and two steps ago
+        for i in range(n):
+            if t == back2 and t != 0.0:
+                # t_i = t_{i-2}: t_n is t_i or t_{i-1}, by the parity of n - i.
+                return t if (n - i) % 2 == 0 else back1
+            phi = a + rate * t
+            c = cos(phi)
+            s = sin(phi)
+            u = a + t
+            v = a + kv * t
+            dx = (kf * cos(u) - rho * cos(v)) - px
+            dy = (kf * sin(u) - rho * sin(v)) - py
+            # dy·c − dx·s is −dx·s + dy·c rounded once, as x − y is x + (−y) and + commutes.
+            dh = k * sin(big * t / w) + rate * (dy * c - dx * s)
+            if dh <= 0.0:
+                break
+            step = (dx * c + dy * s) / dh
+            back2 = back1
+            back1 = t
+            t -= step
+            # |step| <= tol·(1 + |t|), without the calls.
+            lim = tol * (1.0 + (t if t >= 0.0 else -t))
+            if -lim <= step <= lim:
+                break
+        return t
+
+    return foot
 
 
 def _segment_error(
@@ -226,11 +262,12 @@ def _segment_error(
     kr = k / rho
     sin, cos = math.sin, math.cos
     span = b - a
+    foot = _foot_function(curve)
 
     def e(s: float) -> float:
         px, py = xy(s)
         py = mirror * py
-        tf = _foot(curve, px, py, a + span * s)
+        tf = foot(px, py, a + span * s)
         # _frame(tf), inline.
         phi = origin + rate * tf
         w, v = origin + tf, origin + kr * tf
