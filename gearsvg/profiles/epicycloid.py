@@ -264,14 +264,32 @@ def _segment_error(
     span = b - a
     foot = _foot_function(curve)
 
-    def e(s: float) -> float:
+    # The closure's values as defaults: locals, not cells (as in _foot_function).
+    def e(
+        s: float,
+        xy: Callable[[float], tuple[float, float]] = xy,
+        foot: Callable[[float, float, float], float] = foot,
+        mirror: float = mirror,
+        a: float = a,
+        span: float = span,
+        origin: float = origin,
+        rate: float = rate,
+        kr: float = kr,
+        k: float = k,
+        rho: float = rho,
+        offset: float = offset,
+        sin: Callable[[float], float] = sin,
+        cos: Callable[[float], float] = cos,
+    ) -> float:
         px, py = xy(s)
         py = mirror * py
         tf = foot(px, py, a + span * s)
         # _frame(tf), inline.
         phi = origin + rate * tf
-        w, v = origin + tf, origin + kr * tf
-        ex, ey = k * cos(w) - rho * cos(v), k * sin(w) - rho * sin(v)
+        w = origin + tf
+        v = origin + kr * tf
+        ex = k * cos(w) - rho * cos(v)
+        ey = k * sin(w) - rho * sin(v)
         return (px - ex) * sin(phi) - (py - ey) * cos(phi) - offset
 
     return e
