@@ -14,7 +14,7 @@ from shapely.geometry import Polygon
 
 from gearsvg.errors import GeometryError
 from gearsvg.geometry import Arc, Line, Vec, rotation
-from gearsvg.geometry.search import golden_section_min
+from gearsvg.geometry.search import golden_section_min, newton_root
 from gearsvg.profiles.cycloid import (
     NEGLIGIBLE_CORNER,
     CycloidalSpec,
@@ -25,6 +25,7 @@ from gearsvg.profiles.cycloid import (
     pair_backlash_mm,
     pointed_addendum_factor,
 )
+from gearsvg.profiles.epicycloid import EPICYCLOID_STEP_TOLERANCE, Epicycloid
 
 # --------------------------------------------------------------------------- the standard's tables
 
@@ -492,3 +493,33 @@ def test_a_round_top_with_kerf_has_no_corner_shorter_than_the_rounding(
     tip = max((s.end for s in period.segments), key=lambda q: q.norm())
     assert tip.y == 0.0
     assert (tip - oc).norm() == pytest.approx(rho + d, abs=1e-12)
+
+
+# --------------------------------------------------------------------------- the foot's Newton loop
+
+#: Points near the 60/8 clock wheel's flank and the hint each fit sought its foot from, where
+#: the iteration (below the float steps' tolerance) ends each way it can: a step under the
+#: tolerance, all FOOT_ITERATIONS steps wandering by ulps, or cycling with period 2, 3 or 9.
+FOOT_CASES = {
+    "converges": ("0x1.8170c47c7baeep+4", "-0x1.405248fbcc100p-1", "0x1.a1259cc408133p-8"),
+    "wanders": ("0x1.8064f295118d5p+4", "-0x1.41cd5c7fa4ae9p-1", "0x1.1619132d5ab77p-9"),
+    "cycle-2": ("0x1.80eb1aad757e3p+4", "-0x1.415989fa42b6ep-1", "0x1.1619132d5ab77p-8"),
+    "cycle-3": ("0x1.8013f968f3672p+4", "-0x1.41bea2962c80fp-1", "0x1.1619132d5ab77p-9"),
+    "cycle-9": ("0x1.80eb1ab23ebe4p+4", "-0x1.415989fe45698p-1", "0x1.1619132d5ab77p-8"),
+}
+
+
+@pytest.mark.parametrize("px, py, hint", FOOT_CASES.values(), ids=FOOT_CASES.keys())
+def test_foot_is_newton_root_on_its_residual_bit_for_bit(px: str, py: str, hint: str) -> None:
+    """Epicycloid.foot is gearsvg.geometry.search.newton_root on h(t) = (E(t) − p)·u(φ(t)),
+    h′(t) = v(t) + φ′·(E − p)·u(φ + π/2), from the curve's own E, v and u(φ): the same float."""
+    curve = Epicycloid(24.0, 1.6, -math.pi / 120)
+    p = Vec(float.fromhex(px), float.fromhex(py))
+
+    def residual(t: float) -> tuple[float, float]:
+        e, u = curve.base_point(t), curve.tangent(t)
+        dx, dy = e.x - p.x, e.y - p.y
+        return dx * u.x + dy * u.y, curve.speed(t) + curve.turn_rate * (-dx * u.y + dy * u.x)
+
+    want = newton_root(residual, float.fromhex(hint), EPICYCLOID_STEP_TOLERANCE)
+    assert curve.foot(p, float.fromhex(hint)).hex() == want.hex()
