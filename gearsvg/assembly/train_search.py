@@ -17,6 +17,7 @@ from collections.abc import Callable, Iterator, Sequence
 from dataclasses import dataclass, field
 from fractions import Fraction
 
+from gearsvg.assembly.train_fractions import fractions_between, primes, smooth
 from gearsvg.errors import GeometryError, Notice, Opt
 
 __all__ = [
@@ -139,43 +140,6 @@ class TrainResult:
     blocked: int = 0
 
 
-def fractions_between(low: Fraction, high: Fraction, max_num: int, max_den: int) -> Iterator[tuple[int, int]]:
-    """Every fraction p/q in lowest terms with low ≤ p/q ≤ high, p ≤ max_num, q ≤ max_den, as (p, q).
-
-    The Stern–Brocot tree, entered between its neighbours a/b < c/d (0/1 and 1/0): the mediant
-    (a + c)/(b + d) is the simplest fraction between them, and every fraction between them is
-    in its subtree.  A run of steps that stays on one side of the window is taken at once
-    (the largest k with (a + k·c)/(b + k·d) below it: the continued fraction's partial
-    quotient), so the path to the window passes through R's convergents and semiconvergents
-    in O(log) steps, and each fraction in the window costs a few more.
-    """
-    if low > high:
-        return
-    ln, ld, hn, hd = low.numerator, low.denominator, high.numerator, high.denominator
-    stack = [(0, 1, 1, 0)]
-    while stack:
-        a, b, c, d = stack.pop()
-        while True:
-            if a * hd >= hn * b or c * ld <= ln * d:
-                break  # the window lies on one side of this subtree, or at its end
-            p, q = a + c, b + d
-            if p > max_num or q > max_den:
-                break
-            if p * ld < ln * q:
-                # Below the window: a/b moves right, k steps at once.
-                k = (ln * b - a * ld - 1) // (c * ld - ln * d)
-                a, b = a + k * c, b + k * d
-                continue
-            if p * hd > hn * q:
-                k = (c * hd - hn * d - 1) // (hn * b - a * hd)
-                c, d = c + k * a, d + k * b
-                continue
-            yield p, q
-            stack.append((a, b, p, q))
-            stack.append((p, q, c, d))
-            break
-
-
 class _Budget:
     def __init__(self, left: int) -> None:
         self.left = left
@@ -211,32 +175,24 @@ class _Stages:
             self.by_ratio.setdefault((b // g, a // g), []).append((a, b))
         #: The product of the primes up to the most driven (driver) teeth: a ratio whose
         #: numerator (denominator) has a larger prime factor cannot be made.
-        self.num_primes = math.prod(_primes(b1))
-        self.den_primes = math.prod(_primes(a1))
-        values = [Fraction(b, a) for a, b in self.pairs]
-        self.lo = min(values) if values else Fraction(1)
-        self.hi = max(values) if values else Fraction(1)
+        self.num_primes = math.prod(primes(b1))
+        self.den_primes = math.prod(primes(a1))
+        self.pair_set = frozenset(self.pairs)
+        self.lo, self.hi = _extremes(self.pairs)
         self.least_teeth = min((a + b for a, b in self.pairs), default=0)
 
 
-def _primes(n: int) -> list[int]:
-    """The primes up to n (the sieve of Eratosthenes)."""
-    sieve = bytearray([1]) * (n + 1)
-    sieve[:2] = b"\x00\x00"[: n + 1]
-    for i in range(2, math.isqrt(n) + 1):
-        if sieve[i]:
-            sieve[i * i :: i] = bytearray(len(range(i * i, n + 1, i)))
-    return [i for i in range(n + 1) if sieve[i]]
-
-
-def _smooth(n: int, primes: int) -> bool:
-    """Whether every prime factor of n divides ``primes`` (a product of primes)."""
-    while n > 1:
-        g = math.gcd(n, primes)
-        if g == 1:
-            return False
-        n //= g
-    return True
+def _extremes(pairs: Sequence[tuple[int, int]]) -> tuple[Fraction, Fraction]:
+    """The least and greatest b/a of the stages (a, b), compared as b·a' < b'·a (1, 1 if none)."""
+    if not pairs:
+        return Fraction(1), Fraction(1)
+    (la, lb), (ha, hb) = pairs[0], pairs[0]
+    for a, b in pairs:
+        if b * la < lb * a:
+            la, lb = a, b
+        if b * ha > hb * a:
+            ha, hb = a, b
+    return Fraction(lb, la), Fraction(hb, ha)
 
 
 def _check(q: TrainQuery, st: _Stages) -> None:
@@ -328,7 +284,7 @@ def search_trains(q: TrainQuery) -> TrainResult:
             break
         found.sort()
         for key, p, d in found:
-            if not (_smooth(p, st.num_primes) and _smooth(d, st.den_primes)):
+            if not (smooth(p, st.num_primes) and smooth(d, st.den_primes)):
                 continue
             f = Fraction(p, d)
             err = (f - R) / R
@@ -418,6 +374,9 @@ class _Kept:
         self.top = q.top
         self.clears = q.clears
         self.blocked = 0
+        #: Whether the heap is full, and then its worst train's |error| as wn / wd.
+        self.full = False
+        self.wn, self.wd = 0, 1
 
     def offer(self, train: Train) -> bool:
         """Keep ``train`` if it is among the best so far and clears; False where it would have
@@ -434,12 +393,19 @@ class _Kept:
             heapq.heapreplace(self.heap, (key, train))
         else:
             heapq.heappush(self.heap, (key, train))
+        if len(self.heap) >= self.top:
+            worst = self.heap[0][0].key[0]
+            self.full, self.wn, self.wd = True, worst.numerator, worst.denominator
         return True
 
     def beaten(self, error: Fraction) -> bool:
         """Whether every train of this error would be passed over (:meth:`offer` returns True
         for it without keeping it): the heap is full and its worst train's error is smaller."""
         return len(self.heap) >= self.top and abs(error) > self.heap[0][0].key[0]
+
+    def beaten_by(self, en: int, ed: int) -> bool:
+        """:meth:`beaten` for the error en / ed (ed > 0), by cross-multiplication: |en|·wd > wn·ed."""
+        return self.full and abs(en) * self.wd > self.wn * ed
 
     def ranked(self) -> tuple[Train, ...]:
         return tuple(t for _, t in sorted(self.heap, key=lambda e: e[1].rank()))
@@ -488,6 +454,12 @@ def _realise(
     sorted_only = len(q.modules) == 1
     amax, bmax = q.driver[1], q.driven[1]
     least = st.least_teeth
+    allowed = st.pair_set  # a ≠ b, the hunting rule and the stage ratio, as _Stages chose
+    # What the stages after this one can make: lo^n to hi^n, as integers, by stages left n.
+    rest = [
+        (lo.numerator, lo.denominator, hi.numerator, hi.denominator)
+        for lo, hi in ((st.lo**n, st.hi**n) for n in range(s))
+    ]
 
     def go(
         p: int, d: int, left: int, chosen: tuple[tuple[int, int], ...], teeth: int
@@ -513,22 +485,10 @@ def _realise(
         need_d = -(-d // amax ** (left - 1))
         bs = [b for b in st.driven if math.gcd(p, b) >= need_p]
         as_ = [a for a in st.drivers if math.gcd(d, a) >= need_d]
-        rest_lo, rest_hi = st.lo ** (left - 1), st.hi ** (left - 1)
-        lo_n, lo_d, hi_n, hi_d = (
-            rest_lo.numerator,
-            rest_lo.denominator,
-            rest_hi.numerator,
-            rest_hi.denominator,
-        )
+        lo_n, lo_d, hi_n, hi_d = rest[left - 1]
         for a in as_:
             for b in bs:
-                if a == b or (sorted_only and chosen and (a, b) < chosen[-1]):
-                    continue
-                if q.hunting and math.gcd(a, b) != 1:
-                    continue
-                if q.stage_ratio is not None and not (
-                    q.stage_ratio[0] <= Fraction(max(a, b), min(a, b)) <= q.stage_ratio[1]
-                ):
+                if (a, b) not in allowed or (sorted_only and chosen and (a, b) < chosen[-1]):
                     continue
                 if target is not None and q.module(i) * (a + b) != target:
                     continue
@@ -571,26 +531,27 @@ def _coaxial_search(q: TrainQuery, st: _Stages) -> TrainResult:
         groups: dict[Fraction, list[list[tuple[Fraction, int, int]]]] = {}
         for i, m in enumerate(mods):
             for a, b in st.pairs:
-                per = groups.setdefault(m * (a + b), [[] for _ in mods])
-                per[i].append((Fraction(b, a), a, b))
+                slot = groups.setdefault(m * (a + b), [[] for _ in mods])
+                slot[i].append((Fraction(b, a), a, b))
         for c in sorted(groups):
-            per = groups[c]
-            if any(not g for g in per):
+            per_f = groups[c]
+            if any(not g for g in per_f):
                 continue
-            for g in per:
-                g.sort()
+            # Sorted by (b/a, a, b); then each stage as (b/a in lowest terms, a, b), integers.
+            per = [[(v.numerator, v.denominator, a, b) for v, a, b in sorted(g)] for g in per_f]
             last = per[-1]
-            values = [v for v, _, _ in last]
+            values = [vn / vd for vn, vd, _, _ in last]
 
             def go(
                 i: int,
-                ratio: Fraction,
+                xn: int,
+                xd: int,
                 chosen: tuple[tuple[int, int], ...],
                 start: int,
                 s: int = s,
-                per: list[list[tuple[Fraction, int, int]]] = per,
-                last: list[tuple[Fraction, int, int]] = last,
-                values: list[Fraction] = values,
+                per: list[list[tuple[int, int, int, int]]] = per,
+                last: list[tuple[int, int, int, int]] = last,
+                values: list[float] = values,
                 mods: tuple[Fraction, ...] = mods,
             ) -> None:
                 nonlocal complete
@@ -599,17 +560,17 @@ def _coaxial_search(q: TrainQuery, st: _Stages) -> TrainResult:
                     return
                 if i == s - 1:
                     _nearest_last(
-                        q, kept, last, values, ratio, chosen, mods, start if len(q.modules) == 1 else 0
+                        q, kept, last, values, xn, xd, chosen, mods, start if len(q.modules) == 1 else 0
                     )
                     return
                 group = per[i]
                 for j in range(start if len(q.modules) == 1 else 0, len(group)):
-                    v, a, b = group[j]
-                    go(i + 1, ratio * v, (*chosen, (a, b)), j)
+                    vn, vd, a, b = group[j]
+                    go(i + 1, xn * vn, xd * vd, (*chosen, (a, b)), j)
                     if budget.left < 0:
                         return
 
-            go(0, Fraction(1), (), 0)
+            go(0, 1, 1, (), 0)
             if budget.left < 0:
                 break
     trains = kept.ranked()
@@ -638,31 +599,45 @@ def _coaxial_search(q: TrainQuery, st: _Stages) -> TrainResult:
 def _nearest_last(
     q: TrainQuery,
     kept: _Kept,
-    last: list[tuple[Fraction, int, int]],
-    values: list[Fraction],
-    ratio: Fraction,
+    last: list[tuple[int, int, int, int]],
+    values: list[float],
+    xn: int,
+    xd: int,
     chosen: tuple[tuple[int, int], ...],
     mods: tuple[Fraction, ...],
     start: int,
 ) -> None:
-    """Keep the trains ``chosen`` + one last stage of ``last`` nearest the target: from the
-    bisection point outwards on each side, while a stage could still be kept (the error only
-    grows outwards; at least ``q.top`` on each side, and every equal value)."""
+    """Keep the trains ``chosen`` (ratio xn/xd) + one last stage (vn/vd, a, b) of ``last``
+    nearest the target: from the bisection point outwards on each side, while a stage could
+    still be kept (the error only grows outwards; at least ``q.top`` on each side, and every
+    equal value).
+
+    In integers: R = rn/rd wants v = rn·xd / (rd·xn), found among the floats ``values`` (a
+    float is monotone in the value, so it undercounts only among equal floats) and then
+    exactly, vn·wd < wn·vd; the error is (xn·vn·rd − rn·xd·vd) / (rn·xd·vd).
+    """
     import bisect
 
-    R = q.ratio
-    want = R / ratio
-    k = bisect.bisect_left(values, want)
+    rn, rd = q.ratio.numerator, q.ratio.denominator
+    wn, wd = rn * xd, rd * xn
+    n = len(last)
+    k = bisect.bisect_left(values, wn / wd)
+    while k > 0 and last[k - 1][0] * wd >= wn * last[k - 1][1]:
+        k -= 1
+    while k < n and last[k][0] * wd < wn * last[k][1]:
+        k += 1
+    top = q.top
     for step, first in ((-1, k - 1), (1, k)):
-        j, taken, prev = first, 0, None
-        while 0 <= j < len(last):
-            v, a, b = last[j]
-            if taken >= q.top and v != prev:
+        j, taken, prev = first, 0, (0, 0)
+        while 0 <= j < n:
+            vn, vd, a, b = last[j]
+            if taken >= top and (vn != prev[0] or vd != prev[1]):
                 break
             if j >= start:
-                r = ratio * v
-                error = (r - R) / R
-                if kept.beaten(error):
+                den = xd * vd
+                ed = rn * den
+                en = xn * vn * rd - ed
+                if kept.beaten_by(en, ed):
                     # Passed over as offer would pass it over: counted, not made.
                     taken += 1
                 else:
@@ -670,7 +645,7 @@ def _nearest_last(
                     # At one module the stages' order is free: the train is named by its sorted stages.
                     named = tuple(sorted(stages)) if len(q.modules) == 1 else stages
                     # A train that does not clear its arbors is passed over, not counted.
-                    if kept.offer(Train(named, r, error, mods)):
+                    if kept.offer(Train(named, Fraction(xn * vn, den), Fraction(en, ed), mods)):
                         taken += 1
-            prev = v
+            prev = (vn, vd)
             j += step
