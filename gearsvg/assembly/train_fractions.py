@@ -9,7 +9,7 @@ import math
 from collections.abc import Iterator
 from fractions import Fraction
 
-__all__ = ["fractions_between", "primes", "smooth"]
+__all__ = ["fractions_between", "primes", "window_fractions"]
 
 
 def fractions_between(low: Fraction, high: Fraction, max_num: int, max_den: int) -> Iterator[tuple[int, int]]:
@@ -59,11 +59,45 @@ def primes(n: int) -> list[int]:
     return [i for i in range(n + 1) if sieve[i]]
 
 
-def smooth(n: int, primes: int) -> bool:
-    """Whether every prime factor of n divides ``primes`` (a product of primes)."""
-    while n > 1:
-        g = math.gcd(n, primes)
-        if g == 1:
-            return False
-        n //= g
-    return True
+def window_fractions(
+    R: Fraction,
+    low: Fraction,
+    high: Fraction,
+    before: Fraction,
+    most: tuple[int, int],
+    prime_products: tuple[int, int],
+    left: int,
+) -> tuple[list[tuple[float, int, int]], int]:
+    """The fractions p/q of ``low`` to ``high`` (p, q at most ``most``) outside the last window
+    ``before`` (−1: none), counted, and of them those that can be trains, as (|p·rd − rn·q| / q, p, q).
+
+    Outside the last window: |p/q − R| / R = |p·rd − rn·q| / (q·rn) > before, so only
+    [low, R(1 − before)] and [R(1 + before), high] are entered.  A train's p is a product of
+    driven counts: every prime factor of p divides the product P of the primes up to the most
+    driven teeth, with multiplicity below p's bit length e, so p | Pᵉ: Pᵉ mod p = 0 (q likewise).
+    The count stops at ``left`` + 1 (the budget spent).
+    """
+    rn, rd = R.numerator, R.denominator
+    bn, bd = before.numerator, before.denominator
+    bnrn = bn * rn
+    max_num, max_den = most
+    num_p, den_p = prime_products
+    num_e, den_e = max_num.bit_length(), max_den.bit_length()
+    spans = (
+        [(low, high)]
+        if before < 0
+        else [(low, min(high, R * (1 - before))), (max(low, R * (1 + before)), high)]
+    )
+    found: list[tuple[float, int, int]] = []
+    n = 0
+    for lo, hi in spans:
+        for p, d in fractions_between(lo, hi, max_num, max_den):
+            off = abs(p * rd - rn * d)
+            if off * bd <= bnrn * d:
+                continue  # within the last window (its ends)
+            n += 1
+            if n > left:
+                return found, n
+            if pow(num_p, num_e, p) == 0 and pow(den_p, den_e, d) == 0:
+                found.append((off / d, p, d))
+    return found, n

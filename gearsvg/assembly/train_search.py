@@ -17,7 +17,7 @@ from collections.abc import Callable, Iterator, Sequence
 from dataclasses import dataclass, field
 from fractions import Fraction
 
-from gearsvg.assembly.train_fractions import fractions_between, primes, smooth
+from gearsvg.assembly.train_fractions import fractions_between, primes, window_fractions
 from gearsvg.errors import GeometryError, Notice, Opt
 
 __all__ = [
@@ -261,7 +261,7 @@ def search_trains(q: TrainQuery) -> TrainResult:
     max_den = {s: q.driver[1] ** s for s in q.stages}
     top_num, top_den = max(max_num.values()), max(max_den.values())
     R = q.ratio
-    rn, rd = R.numerator, R.denominator
+    rn = R.numerator
     reach = {s: (st.lo**s, st.hi**s) for s in q.stages}
     before = Fraction(-1)
     stop = False
@@ -269,23 +269,15 @@ def search_trains(q: TrainQuery) -> TrainResult:
         windows.append(eps)
         low = max(R * (1 - eps), st.lo ** min(q.stages))
         high = min(R * (1 + eps), st.hi ** max(q.stages))
-        # |p/q − R| / R = |p·rd − rn·q| / (q·rn): fractions within the last window are done.
-        bn, bd = before.numerator, before.denominator
-        found: list[tuple[float, int, int]] = []
-        for p, d in fractions_between(low, high, top_num, top_den):
-            off = abs(p * rd - rn * d)
-            if off * bd <= bn * d * rn:
-                continue
-            found.append((off / d, p, d))
-            if not budget.spend():
-                break
+        found, looked = window_fractions(
+            R, low, high, before, (top_num, top_den), (st.num_primes, st.den_primes), budget.left
+        )
+        budget.left -= looked
         if budget.left < 0:
             complete = False
             break
         found.sort()
         for key, p, d in found:
-            if not (smooth(p, st.num_primes) and smooth(d, st.den_primes)):
-                continue
             f = Fraction(p, d)
             err = (f - R) / R
             if len(best) >= q.top and abs(err) > best[0][1].rank()[0]:
