@@ -13,6 +13,7 @@ from pathlib import Path
 
 import pytest
 
+from gearsvg.assembly.train_fractions import farey_between
 from gearsvg.assembly.train_search import Train, TrainQuery, fractions_between, search_trains
 from gearsvg.errors import GeometryError
 from tests.conftest import run, subprocess_env
@@ -167,6 +168,31 @@ def test_the_stern_brocot_window_holds_every_fraction() -> None:
         if math.gcd(p, q) == 1 and low <= Fraction(p, q) <= high
     }
     assert set(fractions_between(low, high, 999, 299)) == expected
+
+
+@pytest.mark.parametrize(
+    ("low", "high", "max_num", "max_den"),
+    [
+        (Fraction(311, 99), Fraction(22, 7), 999, 299),  # ends that are fractions of the range
+        (Fraction(22, 7), Fraction(22, 7), 999, 299),  # one point
+        (Fraction(314159, 100000), Fraction(314160, 100000), 5000, 5000),  # narrow, around π
+        (Fraction(3, 100), Fraction(1, 10), 50, 2000),  # below 1, the numerators bind
+        (Fraction(7, 2), Fraction(9, 2), 400, 3000),  # above 1, the numerators bind
+        (Fraction(1, 3), Fraction(1, 4), 100, 100),  # empty: low above high
+        (Fraction(101, 1), Fraction(102, 1), 100, 100),  # empty: beyond every numerator
+    ],
+    ids=["pi-22/7", "one-point", "narrow-pi", "below-1", "above-1", "empty", "beyond"],
+)
+def test_the_farey_run_of_a_window_is_every_fraction_in_order(
+    low: Fraction, high: Fraction, max_num: int, max_den: int
+) -> None:
+    expected = sorted(
+        Fraction(p, q)
+        for q in range(1, max_den + 1)
+        for p in range(math.ceil(low * q), min(max_num, math.floor(high * q)) + 1)
+        if p > 0 and math.gcd(p, q) == 1
+    )
+    assert [Fraction(p, q) for p, q in farey_between(low, high, max_num, max_den)] == expected
 
 
 def test_a_tolerance_no_train_meets_names_the_best_there_is() -> None:

@@ -9,7 +9,7 @@ import math
 from collections.abc import Iterator
 from fractions import Fraction
 
-__all__ = ["fractions_between", "primes", "window_fractions"]
+__all__ = ["farey_between", "fractions_between", "primes", "window_fractions"]
 
 
 def fractions_between(low: Fraction, high: Fraction, max_num: int, max_den: int) -> Iterator[tuple[int, int]]:
@@ -59,6 +59,57 @@ def primes(n: int) -> list[int]:
     return [i for i in range(n + 1) if sieve[i]]
 
 
+def farey_between(low: Fraction, high: Fraction, max_num: int, max_den: int) -> Iterator[tuple[int, int]]:
+    """:func:`fractions_between`'s fractions (low > 0), in increasing order, as Farey neighbours.
+
+    Every such p/q has q ≤ Q = min(max_den, ⌊max_num / low⌋), so they are the terms of the
+    Farey sequence F_Q in the window with p ≤ max_num.  After consecutive terms a/b < c/d of
+    F_Q comes (k·c − a)/(k·d − b), k = ⌊(Q + b)/d⌋ (Hardy & Wright, Theorem 30): small integers
+    a step, where the tree compares each fraction with the window's ends.
+    """
+    if low > high:
+        return
+    Q = min(max_den, max_num * low.denominator // low.numerator)
+    if Q < 1:
+        return
+    a, b, c, d = _neighbours(low.numerator, low.denominator, Q, strict=False)
+    e, f, _, _ = _neighbours(high.numerator, high.denominator, Q, strict=True)
+    if d == 0 or c * f > e * d:
+        return
+    while True:
+        if c <= max_num:
+            yield c, d
+        if c == e and d == f:
+            return
+        k = (Q + b) // d
+        a, b, c, d = c, d, k * c - a, k * d - b
+
+
+def _neighbours(xn: int, xd: int, Q: int, *, strict: bool) -> tuple[int, int, int, int]:
+    """Consecutive terms a/b < c/d of the Farey sequence F_Q (c/d may be 1/0) with
+    a/b < x ≤ c/d, or with ``strict`` a/b ≤ x < c/d, x = xn/xd > 0.
+
+    The Stern–Brocot descent towards x with denominators at most Q, each run of steps to one
+    side at once: the largest k with (a + k·c)/(b + k·d) on a/b's side, k·(c·xd − xn·d) < (≤)
+    xn·b − a·xd, and b + k·d ≤ Q (and likewise for c/d).
+    """
+    a, b, c, d = 0, 1, 1, 0
+    while b + d <= Q:
+        A = xn * b - a * xd  # x − a/b, times b·xd
+        C = c * xd - xn * d  # c/d − x, times d·xd
+        p, q = a + c, b + d
+        if (p * xd <= xn * q) if strict else (p * xd < xn * q):
+            k = A // C if strict else ((A - 1) // C if C else Q)
+            if d:
+                k = min(k, (Q - b) // d)
+            a, b = a + k * c, b + k * d
+        else:
+            k = ((C - 1) // A if A else Q) if strict else C // A
+            k = min(k, (Q - d) // b)
+            c, d = c + k * a, d + k * b
+    return a, b, c, d
+
+
 def window_fractions(
     R: Fraction,
     low: Fraction,
@@ -91,7 +142,7 @@ def window_fractions(
     found: list[tuple[float, int, int]] = []
     n = 0
     for lo, hi in spans:
-        for p, d in fractions_between(lo, hi, max_num, max_den):
+        for p, d in farey_between(lo, hi, max_num, max_den):
             off = abs(p * rd - rn * d)
             if off * bd <= bnrn * d:
                 continue  # within the last window (its ends)

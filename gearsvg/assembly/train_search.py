@@ -2,11 +2,11 @@
 
 A train of stages (a₁, b₁) … (aₛ, bₛ), driver aᵢ and driven bᵢ teeth, turns its input
 R = Π bᵢ / Π aᵢ times per output turn.  The search lists the fractions p/q near the target in
-the order of their error |p/q − R| / R (the Stern–Brocot tree, cut to the window of each
-error bound: :func:`fractions_between`) and, for each, every train of exactly that ratio
-(:func:`_realise`); so the first trains it finds are the best there are.  Ranking: the error,
-then fewer stages, then fewer teeth in all, then the largest gear's teeth, then the tooth
-counts themselves.
+the order of their error |p/q − R| / R (each window of error bound walked as Farey
+neighbours: gearsvg.assembly.train_fractions.window_fractions) and, for each, every train of
+exactly that ratio (:func:`_realise`); so the first trains it finds are the best there are.
+Ranking: the error, then fewer stages, then fewer teeth in all, then the largest gear's
+teeth, then the tooth counts themselves.
 """
 
 from __future__ import annotations
