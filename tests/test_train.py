@@ -14,7 +14,7 @@ from pathlib import Path
 import pytest
 
 from gearsvg.assembly.train_fractions import farey_between
-from gearsvg.assembly.train_search import Train, TrainQuery, fractions_between, search_trains
+from gearsvg.assembly.train_search import Train, TrainQuery, search_trains
 from gearsvg.errors import GeometryError
 from tests.conftest import run, subprocess_env
 
@@ -157,17 +157,6 @@ def test_coaxial_trains_at_two_modules_have_one_centre_distance_exactly() -> Non
     for t in search_trains(q).trains:
         (a1, b1), (a2, b2) = t.stages
         assert 1 * (a1 + b1) == Fraction("1.25") * (a2 + b2)
-
-
-def test_the_stern_brocot_window_holds_every_fraction() -> None:
-    low, high = Fraction(311, 99), Fraction(22, 7)
-    expected = {
-        (p, q)
-        for q in range(1, 300)
-        for p in range(1, 1000)
-        if math.gcd(p, q) == 1 and low <= Fraction(p, q) <= high
-    }
-    assert set(fractions_between(low, high, 999, 299)) == expected
 
 
 @pytest.mark.parametrize(

@@ -9,44 +9,7 @@ import math
 from collections.abc import Iterator
 from fractions import Fraction
 
-__all__ = ["farey_between", "fractions_between", "primes", "window_fractions"]
-
-
-def fractions_between(low: Fraction, high: Fraction, max_num: int, max_den: int) -> Iterator[tuple[int, int]]:
-    """Every fraction p/q in lowest terms with low ≤ p/q ≤ high, p ≤ max_num, q ≤ max_den, as (p, q).
-
-    The Stern–Brocot tree, entered between its neighbours a/b < c/d (0/1 and 1/0): the mediant
-    (a + c)/(b + d) is the simplest fraction between them, and every fraction between them is
-    in its subtree.  A run of steps that stays on one side of the window is taken at once
-    (the largest k with (a + k·c)/(b + k·d) below it: the continued fraction's partial
-    quotient), so the path to the window passes through R's convergents and semiconvergents
-    in O(log) steps, and each fraction in the window costs a few more.
-    """
-    if low > high:
-        return
-    ln, ld, hn, hd = low.numerator, low.denominator, high.numerator, high.denominator
-    stack = [(0, 1, 1, 0)]
-    while stack:
-        a, b, c, d = stack.pop()
-        while True:
-            if a * hd >= hn * b or c * ld <= ln * d:
-                break  # the window lies on one side of this subtree, or at its end
-            p, q = a + c, b + d
-            if p > max_num or q > max_den:
-                break
-            if p * ld < ln * q:
-                # Below the window: a/b moves right, k steps at once.
-                k = (ln * b - a * ld - 1) // (c * ld - ln * d)
-                a, b = a + k * c, b + k * d
-                continue
-            if p * hd > hn * q:
-                k = (c * hd - hn * d - 1) // (hn * b - a * hd)
-                c, d = c + k * a, d + k * b
-                continue
-            yield p, q
-            stack.append((a, b, p, q))
-            stack.append((p, q, c, d))
-            break
+__all__ = ["farey_between", "primes", "window_fractions"]
 
 
 def primes(n: int) -> list[int]:
@@ -60,12 +23,13 @@ def primes(n: int) -> list[int]:
 
 
 def farey_between(low: Fraction, high: Fraction, max_num: int, max_den: int) -> Iterator[tuple[int, int]]:
-    """:func:`fractions_between`'s fractions (low > 0), in increasing order, as Farey neighbours.
+    """Every fraction p/q in lowest terms with low ≤ p/q ≤ high (low > 0), p ≤ max_num and
+    q ≤ max_den, as (p, q), in increasing order, as Farey neighbours.
 
     Every such p/q has q ≤ Q = min(max_den, ⌊max_num / low⌋), so they are the terms of the
     Farey sequence F_Q in the window with p ≤ max_num.  After consecutive terms a/b < c/d of
     F_Q comes (k·c − a)/(k·d − b), k = ⌊(Q + b)/d⌋ (Hardy & Wright, Theorem 30): small integers
-    a step, where the tree compares each fraction with the window's ends.
+    a step.
     """
     if low > high:
         return

@@ -17,7 +17,7 @@ from collections.abc import Callable, Iterator, Sequence
 from dataclasses import dataclass, field
 from fractions import Fraction
 
-from gearsvg.assembly.train_fractions import fractions_between, primes, window_fractions
+from gearsvg.assembly.train_fractions import primes, window_fractions
 from gearsvg.errors import GeometryError, Notice, Opt
 
 __all__ = [
@@ -25,7 +25,6 @@ __all__ = [
     "Train",
     "TrainQuery",
     "TrainResult",
-    "fractions_between",
     "parse_ratio",
     "search_trains",
 ]
@@ -390,13 +389,10 @@ class _Kept:
             self.full, self.wn, self.wd = True, worst.numerator, worst.denominator
         return True
 
-    def beaten(self, error: Fraction) -> bool:
-        """Whether every train of this error would be passed over (:meth:`offer` returns True
-        for it without keeping it): the heap is full and its worst train's error is smaller."""
-        return len(self.heap) >= self.top and abs(error) > self.heap[0][0].key[0]
-
     def beaten_by(self, en: int, ed: int) -> bool:
-        """:meth:`beaten` for the error en / ed (ed > 0), by cross-multiplication: |en|·wd > wn·ed."""
+        """Whether every train of the error en / ed (ed > 0) would be passed over (:meth:`offer`
+        returns True for it without keeping it): the heap is full and its worst train's error
+        wn / wd is smaller, by cross-multiplication: |en|·wd > wn·ed."""
         return self.full and abs(en) * self.wd > self.wn * ed
 
     def ranked(self) -> tuple[Train, ...]:
