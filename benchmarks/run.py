@@ -171,11 +171,16 @@ def rounds(
     return wall, cpu
 
 
+def steps(lo: tuple[int, float], mid: tuple[int, float], hi: tuple[int, float]) -> tuple[float, float]:
+    """The time per tooth from ``lo`` to ``mid`` and from ``mid`` to ``hi``, each a (teeth,
+    seconds)."""
+    return (mid[1] - lo[1]) / (mid[0] - lo[0]), (hi[1] - mid[1]) / (hi[0] - mid[0])
+
+
 def growth(lo: tuple[int, float], mid: tuple[int, float], hi: tuple[int, float]) -> float | None:
-    """The time per tooth from ``mid`` to ``hi`` over that from ``lo`` to ``mid``, each a
-    (teeth, seconds); None where either step is not positive, which is noise and no ratio."""
-    first = (mid[1] - lo[1]) / (mid[0] - lo[0])
-    second = (hi[1] - mid[1]) / (hi[0] - mid[0])
+    """The second of :func:`steps` over the first; None where either step is not positive,
+    which is noise and no ratio."""
+    first, second = steps(lo, mid, hi)
     return second / first if first > 0 and second > 0 else None
 
 
@@ -683,12 +688,6 @@ def size_rows(
     def s(name: str, fmt: str, z: int, of: dict[str, float] = times) -> float:
         return of[key(name, fmt, z)]
 
-    def growth_of(per: dict[int, float]) -> float | None:
-        """Time per tooth from the next-to-last count to the last over that from the one
-        before: None where either is negative, which is noise and no ratio."""
-        last, before = teeth_counts[-1], teeth_counts[-2]
-        return per[last] / per[before] if per[last] > 0 and per[before] > 0 else None
-
     for name in envs:
         for fmt in ("svg", "dxf"):
             per: dict[int, float] = {}
@@ -727,11 +726,13 @@ def size_rows(
                 continue  # its growth has rounds of its own (growth_rows)
             last, before = teeth_counts[-1], teeth_counts[-2]
             lo = teeth_counts[-3]
-            growth, growth_cpu = growth_of(per), growth_of(per_cpu)
+            g, g_cpu = (
+                growth(*((z, s(name, fmt, z, of)) for z in teeth_counts[-3:])) for of in (times, cpus)
+            )
             row(
                 f"{fmt.upper()} growth: per tooth from {before} to {last} ÷ from {lo} to {before}{at(name)}",
-                "noise" if growth is None else f"{growth:.2f}",
-                f"1 is linear; CPU time: {'noise' if growth_cpu is None else f'{growth_cpu:.2f}'}",
+                "noise" if g is None else f"{g:.2f}",
+                f"1 is linear; CPU time: {'noise' if g_cpu is None else f'{g_cpu:.2f}'}",
             )
 
 
@@ -758,20 +759,19 @@ def growth_rows(
         cpu = [cpus[key(name, z)] for z in counts]
         g, g_cpu = median_growth(counts, wall), median_growth(counts, cpu)
 
-        def per_tooth(of: list[list[float]], a: int, b: int) -> float:
-            """The step's time per tooth (µs), from the medians."""
-            ta, tb = (statistics.median(of[counts.index(z)]) for z in (a, b))
-            return (tb - ta) / (b - a) * 1e6
-
-        w1, w2 = per_tooth(wall, lo, before), per_tooth(wall, before, last)
-        c1, c2 = per_tooth(cpu, lo, before), per_tooth(cpu, before, last)
-        steps = f"{w1:.0f} then {w2:.0f} µs per tooth ({c1:.0f} then {c2:.0f} in CPU time)"
+        # The steps per tooth (µs) of the medians, beside the ratio.
+        w1, w2, c1, c2 = (
+            us * 1e6
+            for of in (wall, cpu)
+            for us in steps(*((z, statistics.median(ts)) for z, ts in zip(counts, of, strict=True)))
+        )
+        per_tooth = f"{w1:.0f} then {w2:.0f} µs per tooth ({c1:.0f} then {c2:.0f} in CPU time)"
         cpu_note = "noise" if g_cpu is None else f"{g_cpu:.2f}, {verdict(g_cpu <= LINEAR_SLACK)}"
         row(
             f"DXF growth: per tooth from {before} to {last} ÷ from {lo} to {before}, "
             f"{runs} rounds of its own{at(name)}",
             "noise" if g is None else f"{g:.2f}",
-            f"1 is linear; the median of the rounds' own; medians {steps}; CPU time: {cpu_note}",
+            f"1 is linear; the median of the rounds' own; medians {per_tooth}; CPU time: {cpu_note}",
             f"≤ {LINEAR_SLACK}",
             verdict(g is not None and g <= LINEAR_SLACK),
         )
@@ -793,7 +793,7 @@ def in_process_growth_rows(
                 raise SystemExit(f"probe failed:\n{probe.stderr}")
             runs = {int(k): v for k, v in json.loads(probe.stdout).items()}
             t = {z: statistics.median(runs[z]) for z in counts}
-            a, b = (t[before] - t[lo]) / (before - lo), (t[last] - t[before]) / (last - before)
+            a, b = steps(*((z, t[z]) for z in counts))
             g = median_growth(counts, [runs[z] for z in counts])
             row(
                 f"  in-process, CPU time: {fmt.upper()} drawn and encoded, "
