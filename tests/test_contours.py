@@ -26,13 +26,30 @@ def test_closed_contour_refuses_a_gap() -> None:
 
 
 def _closed_copies(period: tuple, count: int, pitch: float) -> Contour:  # type: ignore[type-arg]
-    """The readable pattern: the period, then each copy turned by k·pitch, chained by closed()."""
+    """The readable pattern: the period, then each copy turned by k·pitch, chained by closed();
+    where the copies fall in 4 (or 2) blocks of b, copy k = m·b + j is copy j turned m times
+    by an exact quarter (or half) turn, (x, y) → (−y, x) (or (−x, −y)) for a positive pitch."""
     from gearsvg.geometry import rotation
+
+    blocks = next((n for n in (4, 2) if count % n == 0), 1)
+    block = count // blocks
+    sense = 1.0 if pitch > 0 else -1.0
+
+    def quarter(p: Vec) -> Vec:
+        return Vec(-sense * p.y, sense * p.x) if blocks == 4 else Vec(-p.x, -p.y)
 
     segs = list(period)
     for k in range(1, count):
-        turn = rotation(k * pitch)
-        segs.extend(s.mapped(turn) for s in period)
+        m, j = divmod(k, block)
+        turn = rotation(j * pitch)
+
+        def turned(p: Vec, turn=turn, m=m) -> Vec:  # type: ignore[no-untyped-def]
+            p = turn(p)
+            for _ in range(m):
+                p = quarter(p)
+            return p
+
+        segs.extend(s.mapped(turned) for s in period)
     return Contour.closed(segs)
 
 

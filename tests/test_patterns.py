@@ -234,3 +234,65 @@ def test_flat_xy_is_turned_xy(flip_y: bool, first: int, last: int, closing: bool
     assert got == want
     if not flip_y:
         assert [math.copysign(1.0, v) for v in got] == [math.copysign(1.0, v) for v in want]
+
+
+def _chain(seed: int, copies: int, sense: int) -> tuple[list[object], float]:
+    """(period, pitch): a random period for ``copies`` copies turning ``sense`` (1 CCW, −1 CW:
+    mirrored in the x axis), its last segment ending at its start turned by the pitch."""
+    from gearsvg.geometry import mirror_x, rotation
+
+    period, _, _ = _random_period(seed)
+    pitch = sense * 2 * math.pi / copies
+    chain = period if sense > 0 else [mirror_x(s) for s in period]  # type: ignore[arg-type]
+    last = chain[-1]
+    chain[-1] = Line(last.start, rotation(pitch)(chain[0].start))  # type: ignore[attr-defined]
+    return chain, pitch
+
+
+@pytest.mark.parametrize(
+    ("copies", "blocks"),
+    [(4, 4), (12, 4), (1000, 4), (30, 2), (50, 2), (37, 1), (101, 1)],
+    ids=["4-quarters", "12-quarters", "1000-quarters", "30-halves", "50-halves", "37-odd", "101-odd"],
+)
+@pytest.mark.parametrize("sense", [1, -1], ids=["ccw", "cw"])
+def test_later_blocks_are_the_first_turned_exactly(copies: int, blocks: int, sense: int) -> None:
+    """Copies a quarter (or half) turn apart are each other's points swapped and negated bit for
+    bit, and the turns that make a quarter, half and whole turn are exactly 0 and ±1, as they
+    are in truth (cos(π/2) = 0, where math.cos(π/2) is 6e-17)."""
+    from gearsvg.geometry import Pattern
+
+    chain, pitch = _chain(5, copies, sense)
+    pattern = Contour.patterned(chain, copies, pitch).segments  # type: ignore[arg-type]
+    assert isinstance(pattern, Pattern)
+    assert (pattern.blocks, pattern.block) == (blocks, copies // blocks)
+    if blocks == 1:
+        return
+    whole = {4: [(1.0, 0.0), (0.0, sense), (-1.0, 0.0), (0.0, -sense)], 2: [(1.0, 0.0), (-1.0, 0.0)]}[blocks]
+    for m, want in enumerate(whole):
+        assert pattern.turn(m * pattern.block) == want, m
+    step = {4: lambda x, y: (-sense * y, sense * x), 2: lambda x, y: (-x, -y)}[blocks]
+    for k in range(pattern.block):
+        for m in range(1, blocks):
+            xs, ys = pattern.turned_xy(k + (m - 1) * pattern.block)
+            turned = pattern.turned_xy(k + m * pattern.block)
+            want_xy = [step(x, y) for x, y in zip(xs, ys, strict=True)]
+            assert list(zip(*turned, strict=True)) == want_xy, (k, m)
+    # Each turn is the angle's own cosine and sine, to float noise.
+    for k in range(0, copies, max(1, copies // 97)):
+        c, s = pattern.turn(k)
+        noise = 4e-16 * max(1, k)  # k·pitch carries k roundings of the pitch
+        assert abs(c - math.cos(k * pitch)) <= noise and abs(s - math.sin(k * pitch)) <= noise
+
+
+@pytest.mark.parametrize("copies", [8, 12, 30, 37], ids=["8", "12", "30", "37"])
+@pytest.mark.parametrize("sense", [1, -1], ids=["ccw", "cw"])
+def test_turned_blocks_write_what_fmt_writes(copies: int, sense: int) -> None:
+    """The later blocks' path data, made from the first block's words swapped and negated, is
+    one fmt() per number of the segments, whichever way the copies turn, at 1 and 5 decimals
+    (at 1, many numbers round to 0, and none may be written "-0")."""
+    from gearsvg.writers.svg import path_data
+
+    chain, pitch = _chain(7, copies, sense)
+    contour = Contour.patterned(chain, copies, pitch)  # type: ignore[arg-type]
+    for precision in (1, 5):
+        assert path_data(contour, precision) == _written_plain(contour, precision)

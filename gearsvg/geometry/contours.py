@@ -63,7 +63,9 @@ class Contour:
         """``count`` copies of ``period``, copy k turned by k·``pitch`` about the origin, chained.
 
         Bit for bit ``Contour.closed`` of ``period`` followed by ``s.mapped(rotation(k·pitch))``
-        for each copy k ≥ 1; its segments are a :class:`Pattern`, made when first asked for.
+        for each copy k ≥ 1, where copies in 4 (or 2) equal blocks are the first block's turned
+        by exact quarter (or half) turns (:meth:`Pattern.turn`); its segments are a
+        :class:`Pattern`, made when first asked for.
         Turning keeps distances, so the joints are checked on the first copy only (within it,
         and into the second).
         """

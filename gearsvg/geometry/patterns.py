@@ -11,6 +11,10 @@ from typing import Any, overload
 from gearsvg.geometry.segments import Arc, Cubic, Line, Segment
 from gearsvg.geometry.vectors import Vec
 
+#: |copies·pitch| within this of 2π (radians) makes a whole turn: float noise of 2π/n·n is
+#: about 1e-15; a pattern short of a whole turn by any real angle is far beyond it.
+WHOLE_TURN = 1e-9
+
 
 class Pattern(Sequence[Segment]):
     """The segments of ``copies`` copies of a chained period, copy k turned by k·``pitch``.
@@ -20,8 +24,10 @@ class Pattern(Sequence[Segment]):
     segments: a 10000-tooth gear is then 28 segments and 10000 rotations, not 280000 objects.
 
     Copy k's points are turned as :func:`rotation` turns them, (x·c − y·s, x·s + y·c) with
-    c, s = cos, sin of k·pitch, and each segment ends where the next begins (copy ``copies``
-    is copy 0: the chain closes exactly).
+    (c, s) = :meth:`turn` (k), and each segment ends where the next begins (copy ``copies`` is
+    copy 0: the chain closes exactly).  Where the copies make a whole turn in 4 (or 2) equal
+    blocks, each block's copies are the first block's turned by exact quarter (or half)
+    turns, bit for bit: (x, y) → (−y, x) (or (−x, −y)).
     """
 
     __slots__ = (
@@ -33,8 +39,11 @@ class Pattern(Sequence[Segment]):
         "_plans",
         "_points",
         "_segments",
+        "_sign",
         "_xs",
         "_ys",
+        "block",
+        "blocks",
         "copies",
         "period",
         "pitch",
@@ -84,6 +93,29 @@ class Pattern(Sequence[Segment]):
         self._plans: dict[tuple[tuple[int, ...], bool], Any] = {}
         #: (xmin, ymin, xmax, ymax) of the extent points, once a drawing's bounds ask for them.
         self._extremes: tuple[float, float, float, float] | None = None
+        #: The copies in equal blocks, each the one before turned by an exact quarter turn (4
+        #: blocks) or half turn (2): ``blocks`` of ``block`` copies; 1 block of all where the
+        #: copies make no whole turn, or their number is odd.
+        whole = abs(copies * pitch) - 2.0 * math.pi
+        self.blocks = next((b for b in (4, 2) if copies % b == 0), 1) if abs(whole) <= WHOLE_TURN else 1
+        self.block = copies // self.blocks
+        self._sign = 1.0 if pitch >= 0.0 else -1.0
+
+    def turn(self, k: int) -> tuple[float, float]:
+        """(c, s), the cosine and sine of copy k's turn: of j·pitch for k = m·block + j, then
+        turned m times by a quarter turn of the pitch's sense, (c, s) → (−s, c) (or back,
+        (s, −c)), or by a half turn, (−c, −s) (see :attr:`blocks`).  Negation and swapping are
+        exact, so copy k's points are copy j's exactly turned: x·c − y·s becomes −(x·s + y·c)."""
+        m, j = divmod(k, self.block)
+        c, s = math.cos(j * self.pitch), math.sin(j * self.pitch)
+        m %= self.blocks
+        if m == 0:
+            return c, s
+        if self.blocks == 2 or m == 2:
+            return -c, -s
+        if (m == 1) == (self._sign > 0.0):
+            return -s, c
+        return s, -c
 
     def turned_xy(
         self, k: int, flip_y: bool = False, only: Sequence[int] | None = None
@@ -97,7 +129,7 @@ class Pattern(Sequence[Segment]):
             if only is None:
                 return xs, ys
             return [xs[n] for n in only], [ys[n] for n in only]
-        c, s = math.cos(k * self.pitch), math.sin(k * self.pitch)
+        c, s = self.turn(k)
         pairs = self._pairs if only is None else [self._pairs[n] for n in only]
         if flip_y:
             return [x * c - y * s for x, y in pairs], [-(x * s + y * c) for x, y in pairs]
@@ -118,8 +150,13 @@ class Pattern(Sequence[Segment]):
         if plan is None:
             plan = self._plans[key] = self._flat_plan(picks, flip_y)
         coefs, plain, closing, (ax, bx, ay, by) = plan
-        pitch, copies = self.pitch, self.copies
-        turns = [(math.cos(k * pitch), math.sin(k * pitch)) for k in range(first, stop + 1)]
+        copies = self.copies
+        if self.blocks == 1:
+            pitch = self.pitch
+            turns = [(math.cos(k * pitch), math.sin(k * pitch)) for k in range(first, stop + 1)]
+        else:
+            turn = self.turn
+            turns = [turn(k) for k in range(first, stop + 1)]
         if closing and stop - first > 1:
             # Copy after copy, each copy's last number is the next one's first point: the
             # copies between the first and the last are one run of that point and the picks.

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Iterable, Iterator
+from operator import itemgetter
 from typing import Any
 
 from gearsvg.geometry import Arc, Contour, Cubic, Drawing, Line, MarkCircle, MarkLine, MarkText, Pattern, Vec
@@ -183,7 +184,9 @@ def _pattern_path_data(pattern: Pattern, precision: int) -> Iterator[bytes]:
     The commands are the period's, once per copy, as a :class:`~gearsvg.numfmt.NumberTemplate`
     filled a chunk of copies at a time; the numbers are each copy's points
     (:meth:`Pattern.flat_xy`), y negated, the next copy's first point ending the copy's last
-    segment.  No segment is made, and no string per number.
+    segment.  No segment is made, and no string per number.  Only the first of the pattern's
+    blocks (:attr:`Pattern.blocks`) is formatted: each later block's text is the first's
+    words, swapped and negated (:class:`_BlockTurns`).
     """
     period = pattern.period
     if any(type(seg) is Arc and abs(abs(seg.sweep) - math.pi) <= HALF_CIRCLE for seg in period):
@@ -210,21 +213,93 @@ def _pattern_path_data(pattern: Pattern, precision: int) -> Iterator[bytes]:
             r = fmt(seg.radius, precision)
             pieces.append(f"A {r} {r} 0 {large} {sweep} {SLOT} {SLOT}")
             picks.append(end)
-    template = NumberTemplate(" ".join(pieces), precision)
+    text = " ".join(pieces)
+    template = NumberTemplate(text, precision)
     per_chunk = max(1, PATTERN_CHUNK // len(period))
     mx, my = fmt_many([first_x[0], first_y[0]], precision)
     yield f"M {mx} {my}".encode("ascii")
-    for k in range(0, pattern.copies, per_chunk):
-        stop = min(k + per_chunk, pattern.copies)
-        yield template.fill_bytes(pattern.flat_xy(picks, k, stop, flip_y=True), stop - k)
+    turned = _BlockTurns(text.split(" "), pattern.blocks, pattern.pitch) if pattern.blocks > 1 else None
+    # Each later block's text grows in one buffer of its own (a mapping of its own, past
+    # glibc's threshold), not in pieces among the first block's, which would leave the freed
+    # words of each chunk as holes between them; bytes.join reads a bytearray as it is.
+    later = [bytearray() for _ in range(pattern.blocks - 1)]
+    for k in range(0, pattern.block, per_chunk):
+        stop = min(k + per_chunk, pattern.block)
+        chunk = template.fill_bytes(pattern.flat_xy(picks, k, stop, flip_y=True), stop - k)
+        yield chunk
+        if turned is not None:
+            for texts, piece in zip(later, turned.blocks(chunk, stop - k), strict=True):
+                texts += piece
+                texts += b" "
+    for texts in later:
+        del texts[-1:]
+        yield texts  # type: ignore[misc]
     yield b"Z"
 
 
-#: Segments of a patterned contour formatted at a time: a chunk's texts (some 70 kB) stay under
-#: glibc's 128 kB threshold for a mapping of their own, so each chunk reuses the memory that the
-#: last one freed instead of faulting in fresh pages (a 10000-tooth SVG's minor page faults
-#: 27,000 at 4096, 14,000 at 1024).
-PATTERN_CHUNK = 1024
+class _BlockTurns:
+    """The text of a pattern's later blocks of copies from the first block's
+    (:attr:`Pattern.blocks`): the same words, each point's numbers exactly turned.
+
+    A block's copies are the first block's turned by exact quarter or half turns, so their
+    numbers are the first block's, swapped and negated, and fmt writes −x as x with its sign
+    changed (correct rounding is symmetric; "0" stays "0": fmt never writes "-0").  In SVG's
+    y-down coordinates a quarter turn the pitch's way takes (x, y) to (y, −x) (to (−y, x)
+    against it), a half turn to (−x, −y).  Each copy's words in a later block are picked by
+    one itemgetter from its words in the first block and their negations.
+    """
+
+    def __init__(self, words: list[str], blocks: int, pitch: float) -> None:
+        self._slots = [i for i, w in enumerate(words) if w == SLOT]
+        self._words = len(words)
+        ahead, back = (_QUARTER, _BACK) if pitch >= 0.0 else (_BACK, _QUARTER)
+        turns = [_HALF] if blocks == 2 else [ahead, _HALF, back]
+        n = len(words)
+        slots = self._slots
+        #: Per later block, which of a copy's n words, and then of their negations, each of
+        #: its words is.
+        self._picks: list[itemgetter[Any]] = []
+        for (x_from_y, x_negated), (y_from_y, y_negated) in turns:
+            order = list(range(n))
+            for i in range(0, len(slots), 2):
+                x, y = slots[i], slots[i + 1]
+                order[x] = (y if x_from_y else x) + (n if x_negated else 0)
+                order[y] = (y if y_from_y else x) + (n if y_negated else 0)
+            self._picks.append(itemgetter(*order))
+
+    def blocks(self, chunk: bytes, copies: int) -> list[bytes]:
+        """The texts of the copies of each later block that match this chunk of the first
+        block's ``copies`` copies."""
+        words = chunk.split(b" ")
+        # Each word with its sign changed: "--" made "" and "-0" made "0" in one text.
+        negated = (b" -" + b" -".join(words) + b" ").replace(b"--", b"")
+        negated = negated.replace(b" -0 ", b" 0 ").replace(b" -0 ", b" 0 ")
+        flipped = negated.split(b" ")
+        n = self._words
+        out: list[list[bytes]] = [[] for _ in self._picks]
+        # One copy at a time: its words, then their negations (flipped has an empty word first).
+        for start in range(0, copies * n, n):
+            both = words[start : start + n] + flipped[start + 1 : start + 1 + n]
+            for texts, pick in zip(out, self._picks, strict=True):
+                texts += pick(both)
+        return [b" ".join(texts) for texts in out]
+
+
+#: A point's new x and y in a turned block, in SVG's y-down coordinates: each (from the old y,
+#: negated).  A quarter turn the positive way takes (x, y) to (y, −x), back (−y, x), a half
+#: turn (−x, −y).
+_QUARTER = ((True, False), (False, True))
+_BACK = ((True, True), (False, False))
+_HALF = ((False, True), (True, True))
+
+
+#: Segments of a patterned contour formatted at a time: a chunk's texts (some 18 kB) stay far
+#: under glibc's 128 kB threshold for a mapping of their own, so each chunk reuses the memory
+#: that the last one freed instead of faulting in fresh pages (a 10000-tooth SVG's minor page
+#: faults 27,000 at 4096 segments, 14,000 at 1024), and the words of a chunk turned into the
+#: later blocks leave no holes among the texts kept (its peak resident set 65 MiB at 1024,
+#: 64 at 512, 63 at 256, as without turned blocks).
+PATTERN_CHUNK = 256
 
 #: A cubic's and a line's commands in a path's number template.
 CUBIC_SLOTS = "C " + " ".join([SLOT] * 6)
