@@ -219,21 +219,16 @@ def _pattern_path_data(pattern: Pattern, precision: int) -> Iterator[bytes]:
     mx, my = fmt_many([first_x[0], first_y[0]], precision)
     yield f"M {mx} {my}".encode("ascii")
     turned = _BlockTurns(text.split(" "), pattern.blocks, pattern.pitch) if pattern.blocks > 1 else None
-    # Each later block's text grows in one buffer of its own (a mapping of its own, past
-    # glibc's threshold), not in pieces among the first block's, which would leave the freed
-    # words of each chunk as holes between them; bytes.join reads a bytearray as it is.
-    later = [bytearray() for _ in range(pattern.blocks - 1)]
+    later: list[list[bytes]] = [[] for _ in range(pattern.blocks - 1)]
     for k in range(0, pattern.block, per_chunk):
         stop = min(k + per_chunk, pattern.block)
         chunk = template.fill_bytes(pattern.flat_xy(picks, k, stop, flip_y=True), stop - k)
         yield chunk
         if turned is not None:
             for texts, piece in zip(later, turned.blocks(chunk, stop - k), strict=True):
-                texts += piece
-                texts += b" "
+                texts.append(piece)
     for texts in later:
-        del texts[-1:]
-        yield texts  # type: ignore[misc]
+        yield from texts
     yield b"Z"
 
 
@@ -298,7 +293,7 @@ _HALF = ((False, True), (True, True))
 #: that the last one freed instead of faulting in fresh pages (a 10000-tooth SVG's minor page
 #: faults 27,000 at 4096 segments, 14,000 at 1024), and the words of a chunk turned into the
 #: later blocks leave no holes among the texts kept (its peak resident set 65 MiB at 1024,
-#: 64 at 512, 63 at 256, as without turned blocks).
+#: 63 at 256, as without turned blocks).
 PATTERN_CHUNK = 256
 
 #: A cubic's and a line's commands in a path's number template.
