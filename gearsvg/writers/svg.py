@@ -245,14 +245,12 @@ class _BlockTurns:
     """
 
     def __init__(self, words: list[str], blocks: int, pitch: float) -> None:
-        self._slots = [i for i, w in enumerate(words) if w == SLOT]
-        self._words = len(words)
+        n = self._words = len(words)
+        slots = [i for i, w in enumerate(words) if w == SLOT]
         ahead, back = (_QUARTER, _BACK) if pitch >= 0.0 else (_BACK, _QUARTER)
         turns = [_HALF] if blocks == 2 else [ahead, _HALF, back]
-        n = len(words)
-        slots = self._slots
-        #: Per later block, which of a copy's n words, and then of their negations, each of
-        #: its words is.
+        #: Per later block, which of a copy's n words (< n), or of their negations (n + i),
+        #: each of its words is.
         self._picks: list[itemgetter[Any]] = []
         for (x_from_y, x_negated), (y_from_y, y_negated) in turns:
             order = list(range(n))
@@ -266,7 +264,8 @@ class _BlockTurns:
         """The texts of the copies of each later block that match this chunk of the first
         block's ``copies`` copies."""
         words = chunk.split(b" ")
-        # Each word with its sign changed: "--" made "" and "-0" made "0" in one text.
+        # Each word with its sign changed, in one text: "--" made "" and "-0" made "0" (twice:
+        # two zeros in a row share a space).
         negated = (b" -" + b" -".join(words) + b" ").replace(b"--", b"")
         negated = negated.replace(b" -0 ", b" 0 ").replace(b" -0 ", b" 0 ")
         flipped = negated.split(b" ")
