@@ -151,12 +151,7 @@ class Pattern(Sequence[Segment]):
             plan = self._plans[key] = self._flat_plan(picks, flip_y)
         coefs, plain, closing, (ax, bx, ay, by) = plan
         copies = self.copies
-        if self.blocks == 1:
-            pitch = self.pitch
-            turns = [(math.cos(k * pitch), math.sin(k * pitch)) for k in range(first, stop + 1)]
-        else:
-            turn = self.turn
-            turns = [turn(k) for k in range(first, stop + 1)]
+        turns = list(map(self.turn, range(first, stop + 1)))
         if closing and stop - first > 1:
             # Copy after copy, each copy's last number is the next one's first point: the
             # copies between the first and the last are one run of that point and the picks.
