@@ -16,6 +16,7 @@ from typing import Protocol
 
 from gearsvg.errors import Notice
 from gearsvg.geometry import Arc, Contour, Cubic, Line, Segment, Vec
+from gearsvg.geometry.patterns import Pattern
 from gearsvg.geometry.search import golden_section_min
 from gearsvg.geometry.segments import point_function
 from gearsvg.parts.spec import GearSpec
@@ -40,6 +41,19 @@ OVERLAP_TOLERANCE_PER_MODULE = 2e-4
 
 #: Grid cells across an outline's depth (tip to root) in which its chords are looked up.
 CELLS_PER_DEPTH = 8
+
+#: Segments per block of an outline that is not a pattern of copies (a pattern's block is a
+#: copy): the chords are made a block at a time, when a look-up first needs them.
+BLOCK_SEGMENTS = 8
+
+#: Buckets beyond the angles of a block's box that its chords may be filed in: a chord is
+#: filed one bucket past its span, and the buckets of a box's corners and of a chord's ends
+#: may each round the other way.
+BUCKET_MARGIN = 3
+
+#: Relative (and absolute, mm) widening of the hulls' radii and boxes: the chords' sample
+#: points are computed, and may stray from the exact hull by a few units in the last place.
+RADIUS_NOISE = 1e-12
 
 #: Golden-section steps that search a sampled curve between its samples for the deepest point
 #: (or the least gap): 0.618^16 narrows a sample step to 5e-4 of it, and the depth near its
@@ -114,44 +128,147 @@ class OutlineIndex:
     near as the chords stray from it) the side is the foot's, left of the outline's direction
     inside a counter-clockwise outline, not the chords'.
 
-    Every chord lies between ``r_min`` (the chords' least distance from the centre) and
-    ``r_max`` (their farthest end), which bounds the distance of a point outside that annulus
-    without looking at a chord (:meth:`depth_bound`).
+    The chords are made and filed a block of segments at a time (a tooth of a patterned
+    outline), when a look-up first comes within reach of the block: a mesh looks up points
+    near the line of centres only, a few teeth of a wheel's hundred.  A block's segments lie
+    in the convex hull of their control points (an arc's: of its tangent polygon), so the
+    angular buckets a block's chords can reach are known before its chords are made; a
+    look-up makes every block that reaches its own bucket, and every block that reaches the
+    angles of the disc about the point that it searches.  The chords, their buckets and their
+    cells are the same whenever they are made, and no look-up depends on the order of the
+    chords in a bucket or a cell (crossings are counted, distances minimised, candidates
+    sorted): a look-up gives the same answer whatever was looked up before it.
+
+    Every chord lies between ``r_min`` and ``r_max`` from the centre (the least and the
+    greatest distance of the segments' hulls, widened by float noise), which bounds the
+    distance of a point outside that annulus without looking at a chord
+    (:meth:`depth_bound`).
     """
 
     def __init__(self, contour: Contour, per_segment: int = 24, buckets: int = 4096) -> None:
-        self.segments = contour.segments
+        segs = self.segments = contour.segments
+        self.per_segment = per_segment
+        self.n = buckets
+        count = len(segs)
+        size = len(segs.period) if isinstance(segs, Pattern) else BLOCK_SEGMENTS
+        self._blocks = [(j0, min(j0 + size, count)) for j0 in range(0, count, size)]
+        #: Per angular bucket, the blocks not yet made whose chords can reach it.
+        self._pending: list[list[int]] = [[] for _ in range(buckets)]
+        self._made = [False] * len(self._blocks)
+        self._unmade = len(self._blocks)
+        self.sag = 0.0
+        r_max, r_min = 0.0, math.inf
+        length, samples, area = 0.0, 0, 0.0
+        for b, (j0, j1) in enumerate(self._blocks):
+            xs: list[float] = []
+            ys: list[float] = []
+            for j in range(j0, j1):
+                seg = segs[j]
+                n = 1 if isinstance(seg, Line) else per_segment
+                samples += n
+                self.sag = max(self.sag, chord_sag(seg, n))
+                hull = _hull(seg)
+                xs += [x for x, _ in hull]
+                ys += [y for _, y in hull]
+                lo, hi = _radii(seg, hull)
+                r_min, r_max = min(r_min, lo), max(r_max, hi)
+                length += _length_bound(seg, hull)
+                area += _doubled_area(seg)
+            self._file(b, min(xs), min(ys), max(xs), max(ys))
+        #: Per angular bucket, 1 while it has blocks pending.
+        self._waiting = bytearray(1 if blocks else 0 for blocks in self._pending)
+        self.r_max = r_max * (1.0 + RADIUS_NOISE) + RADIUS_NOISE
+        self.r_min = max(0.0, r_min * (1.0 - RADIUS_NOISE) - RADIUS_NOISE)
+        # An eighth of the outline's depth, or twice its mean chord: a cell holds a few chords
+        # of each curve through it, and a gap of a tooth's depth spans a few cells.
+        self.cell = max(2.0 * length / samples, (self.r_max - self.r_min) / CELLS_PER_DEPTH, 1e-9)
+        #: Per angular bucket, its chords as (x0, y0, dx, dy, |d|²).
+        self.bins: list[list[tuple[float, float, float, float, float]]] = [[] for _ in range(buckets)]
+        #: Per grid cell, its chords as (x0, y0, dx, dy, |d|², segment, t0, t1).
+        self.cells: dict[tuple[int, int], list[_CellChord]] = {}
+        #: +1: the outline runs counter-clockwise (its inside on the left), −1 clockwise.
+        self.turn = 1.0 if area > 0.0 else -1.0
+
+    def _file(self, b: int, x0: float, y0: float, x1: float, y1: float) -> None:
+        """Note block b in the pending list of every bucket its chords can reach: those of the
+        angles of its hull's box (x0, y0)–(x1, y1), and BUCKET_MARGIN more each side."""
+        n = self.n
+        noise = RADIUS_NOISE * (1.0 + max(abs(x0), abs(y0), abs(x1), abs(y1)))
+        x0, y0, x1, y1 = x0 - noise, y0 - noise, x1 + noise, y1 + noise
+        if x0 <= 0.0 <= x1 and y0 <= 0.0 <= y1:
+            first, last = 0, n - 1  # about the centre: every angle
+        else:
+            # A box clear of the centre spans under half a turn: its corners' angles from its
+            # middle's give its extent.
+            mid = math.atan2((y0 + y1) / 2.0, (x0 + x1) / 2.0)
+            turns = [
+                (math.atan2(y, x) - mid + math.pi) % (2.0 * math.pi) - math.pi
+                for x, y in ((x0, y0), (x1, y0), (x0, y1), (x1, y1))
+            ]
+            first = math.floor((mid + min(turns)) / (2.0 * math.pi) * n) - BUCKET_MARGIN
+            last = math.floor((mid + max(turns)) / (2.0 * math.pi) * n) + BUCKET_MARGIN
+            if last - first >= n - 1:
+                first, last = 0, n - 1
+        pending = self._pending
+        for k in range(first, last + 1):
+            pending[k % n].append(b)
+
+    def _need(self, first: int, last: int) -> None:
+        """Make every block whose chords can reach buckets first..last (taken round the turn)."""
+        n = self.n
+        if last - first >= n - 1:
+            first, last = 0, n - 1
+        first %= n
+        last %= n
+        waiting = self._waiting
+        if first <= last:
+            if waiting.find(1, first, last + 1) < 0:
+                return
+            spans = [(first, last)]
+        else:
+            if waiting.find(1, first) < 0 and waiting.find(1, 0, last + 1) < 0:
+                return
+            spans = [(first, n - 1), (0, last)]
+        pending, made = self._pending, self._made
+        for lo, hi in spans:
+            for k in range(lo, hi + 1):
+                if waiting[k]:
+                    for b in pending[k]:
+                        if not made[b]:
+                            self._make(b)
+                    pending[k].clear()
+                    waiting[k] = 0
+
+    def _make(self, b: int) -> None:
+        """Make block b's chords and file them in their buckets and cells.
+
+        Its samples are ``per_segment`` equal parameter steps of each curve (a line's start),
+        its last chord ending at the next segment's start: the chords of the whole outline's
+        samples taken in order, closed.
+        """
+        self._made[b] = True
+        self._unmade -= 1
+        j0, j1 = self._blocks[b]
+        segs = self.segments
+        per_segment = self.per_segment
         pts: list[tuple[float, float]] = []
         params: list[tuple[int, float, float]] = []
-        self.sag = 0.0
-        for j, seg in enumerate(self.segments):
+        for j in range(j0, j1):
+            seg = segs[j]
             n = 1 if isinstance(seg, Line) else per_segment
-            self.sag = max(self.sag, chord_sag(seg, n))
             xy = point_function(seg)  # seg.point's own values, without a Vec for each
             pts += [xy(i / n) for i in range(n)]
             params += [(j, i / n, (i + 1) / n) for i in range(n)]
-        self.n = buckets
-        #: Per angular bucket, its chords as (x0, y0, dx, dy, |d|²).
-        self.bins: list[list[tuple[float, float, float, float, float]]] = [[] for _ in range(buckets)]
-        self.r_max = max(math.hypot(x, y) for x, y in pts)
-        self.r_min = min(map(_chord_distance, pts, [*pts[1:], pts[0]]))
-        # An eighth of the outline's depth, or twice its mean chord: a cell holds a few chords
-        # of each curve through it, and a gap of a tooth's depth spans a few cells.
-        length = sum(math.dist(pts[i - 1], pts[i]) for i in range(len(pts)))
-        self.cell = max(2.0 * length / len(pts), (self.r_max - self.r_min) / CELLS_PER_DEPTH, 1e-9)
-        #: Per grid cell, its chords as (x0, y0, dx, dy, |d|², segment, t0, t1).
-        self.cells: dict[tuple[int, int], list[_CellChord]] = {}
-        area = 0.0
+        pts.append(point_function(segs[j1 % len(segs)])(0.0))
+        buckets = self.n
         two_pi = 2.0 * math.pi
         pi = math.pi
         bins, cells, c = self.bins, self.cells, self.cell
         floor = math.floor
         angles = [math.atan2(y, x) for x, y in pts]
-        count = len(pts)
-        for i in range(count):
-            i1 = i + 1 if i + 1 < count else 0
+        for i in range(len(params)):
+            i1 = i + 1
             (x0, y0), (x1, y1) = pts[i], pts[i1]
-            area += x0 * y1 - x1 * y0
             a0, a1 = angles[i], angles[i1]
             span = (a1 - a0 + pi) % two_pi - pi
             lo = a0 if span >= 0 else a0 + span
@@ -178,8 +295,6 @@ class OutlineIndex:
                         cells[key] = [chord]
                     else:
                         held.append(chord)
-        #: +1: the outline runs counter-clockwise (its inside on the left), −1 clockwise.
-        self.turn = 1.0 if area > 0.0 else -1.0
 
     def depth_bound(self, r: float, internal: bool) -> float:
         """An upper bound of the material's depth (:meth:`material_depth`) at a point r from the
@@ -202,6 +317,8 @@ class OutlineIndex:
             return True, math.inf
         ux, uy = px / r, py / r
         k = int((math.atan2(py, px) % (2.0 * math.pi)) / (2.0 * math.pi) * self.n) % self.n
+        if self._waiting[k]:
+            self._need(k, k)
         crossings = 0
         bound = math.inf
         hypot = math.hypot
@@ -244,6 +361,17 @@ class OutlineIndex:
         # Within 3·sag of the nearer of the bound and what is asked for: every chord that can
         # hold the nearest point, and every chord within 2·sag of the nearest of them.
         reach = min(bound + sag, inside_within if inside else outside_within) + 3.0 * sag
+        if self._unmade:
+            # Every block that can come within reach: a point within reach lies within
+            # asin(reach/|p|) ≤ (π/2)·reach/|p| of p's polar angle.
+            r = math.hypot(px, py)
+            n = self.n
+            if reach >= r:
+                self._need(0, n - 1)
+            else:
+                k = math.floor(math.atan2(py, px) / (2.0 * math.pi) * n)
+                m = math.ceil(reach / r * n / 4.0) + BUCKET_MARGIN
+                self._need(k - m, k + m)
         # Every chord that can hold the nearest point: within reach of p, in the cells there.
         c = self.cell
         near = math.inf
@@ -401,6 +529,101 @@ def chord_sag(seg: Segment, n: int) -> float:
     d1 = (seg.p0 - seg.p1 * 2.0 + seg.p2).norm()
     d2 = (seg.p1 - seg.p2 * 2.0 + seg.p3).norm()
     return 6.0 * max(d1, d2) / (8.0 * n * n)
+
+
+def _hull(seg: Segment) -> list[tuple[float, float]]:
+    """Points whose convex hull holds ``seg``: a line's ends, a cubic's control points, and an
+    arc's ends with the corners of its tangent polygon (pieces of at most a quarter turn,
+    each within the triangle of its chord and its end tangents, whose apex lies r/cos(h/2)
+    from the centre for a piece of angle h)."""
+    if isinstance(seg, Line):
+        return [seg.start, seg.end]
+    if isinstance(seg, Cubic):
+        return list(seg)
+    assert isinstance(seg, Arc)
+    (cx, cy), a0, r = seg.center, seg.start_angle, seg.radius
+    pieces = max(1, math.ceil(abs(seg.sweep) / (math.pi / 2.0)))
+    h = seg.sweep / pieces
+    apex = r / math.cos(h / 2.0)
+    out: list[tuple[float, float]] = [seg.start, seg.end]
+    for i in range(pieces):
+        a = a0 + h * (i + 0.5)
+        out.append((cx + apex * math.cos(a), cy + apex * math.sin(a)))
+        b = a0 + h * (i + 1)
+        out.append((cx + r * math.cos(b), cy + r * math.sin(b)))
+    return out
+
+
+def _radii(seg: Segment, hull: list[tuple[float, float]]) -> tuple[float, float]:
+    """(at most the least, at least the greatest) distance from the centre of a point of ``seg``.
+
+    A line: its distance and its farther end.  An arc of centre c and radius r: | |c| − r | and
+    |c| + r.  A cubic: the distance of its control points' hull (0 when it holds the centre;
+    else its nearest edge, one of the six pairs of points) and its farthest control point.
+    """
+    if isinstance(seg, Arc):
+        c = math.hypot(*seg.center)
+        return abs(c - seg.radius), c + seg.radius
+    far = max(math.hypot(x, y) for x, y in hull)
+    if isinstance(seg, Line):
+        return _chord_distance(hull[0], hull[1]), far
+    if _holds_centre(hull):
+        return 0.0, far
+    return min(_chord_distance(a, b) for i, a in enumerate(hull) for b in hull[i + 1 :]), far
+
+
+def _holds_centre(quad: list[tuple[float, float]]) -> bool:
+    """Whether the centre lies in the convex hull of four points: in one of their triangles."""
+    for i in range(4):
+        (ax, ay), (bx, by), (cx, cy) = (quad[j] for j in range(4) if j != i)
+        d1 = ax * by - ay * bx
+        d2 = bx * cy - by * cx
+        d3 = cx * ay - cy * ax
+        if (d1 >= 0.0 and d2 >= 0.0 and d3 >= 0.0) or (d1 <= 0.0 and d2 <= 0.0 and d3 <= 0.0):
+            return True
+    return False
+
+
+def _length_bound(seg: Segment, hull: list[tuple[float, float]]) -> float:
+    """At least the length of ``seg``: a line's, an arc's r·|sweep|, a cubic's control polygon."""
+    if isinstance(seg, Arc):
+        return seg.radius * abs(seg.sweep)
+    return sum(math.dist(hull[i], hull[i + 1]) for i in range(len(hull) - 1))
+
+
+#: Gauss–Legendre nodes and weights on [0, 1], three points: exact for a cubic's x·y′ − y·x′,
+#: a polynomial of degree 5.
+_GAUSS3 = (
+    (0.5 - math.sqrt(0.15), 5.0 / 18.0),
+    (0.5, 8.0 / 18.0),
+    (0.5 + math.sqrt(0.15), 5.0 / 18.0),
+)
+
+
+def _doubled_area(seg: Segment) -> float:
+    """∫ x dy − y dx along ``seg``: summed round a contour, twice its signed area (Green).
+
+    A line: x0·y1 − x1·y0.  An arc of radius r and sweep θ: its chord's, plus r²(θ − sin θ)
+    (twice the circular segment between them).  A cubic: three-point Gauss–Legendre, exact.
+    """
+    (x0, y0), (x1, y1) = seg.start, seg.end
+    chord = x0 * y1 - x1 * y0
+    if isinstance(seg, Line):
+        return chord
+    if isinstance(seg, Arc):
+        return chord + seg.radius * seg.radius * (seg.sweep - math.sin(seg.sweep))
+    assert isinstance(seg, Cubic)
+    (x0, y0), (x1, y1), (x2, y2), (x3, y3) = seg
+    total = 0.0
+    for t, w in _GAUSS3:
+        u = 1.0 - t
+        b0, b1, b2, b3 = u * u * u, 3.0 * u * u * t, 3.0 * u * t * t, t * t * t
+        d0, d1, d2 = 3.0 * u * u, 6.0 * u * t, 3.0 * t * t
+        x, y = b0 * x0 + b1 * x1 + b2 * x2 + b3 * x3, b0 * y0 + b1 * y1 + b2 * y2 + b3 * y3
+        dx = d0 * (x1 - x0) + d1 * (x2 - x1) + d2 * (x3 - x2)
+        dy = d0 * (y1 - y0) + d1 * (y2 - y1) + d2 * (y3 - y2)
+        total += w * (x * dy - y * dx)
+    return total
 
 
 def _chord_distance(a: tuple[float, float], b: tuple[float, float]) -> float:
