@@ -158,8 +158,11 @@ class OutlineIndex:
         self._made = [False] * len(self._blocks)
         self._unmade = len(self._blocks)
         self.sag = 0.0
-        r_max, r_min = 0.0, math.inf
-        length, samples, area = 0.0, 0, 0.0
+        # The farthest point of each segment's hull, and the nearest of its points (for the
+        # cells' size only: r_min, a bound, is made when a ring first asks for it).
+        far, near = 0.0, math.inf
+        length, samples = 0.0, 0
+        hypot = math.hypot
         for b, (j0, j1) in enumerate(self._blocks):
             xs: list[float] = []
             ys: list[float] = []
@@ -171,24 +174,40 @@ class OutlineIndex:
                 hull = hull_points(seg)
                 xs += [x for x, _ in hull]
                 ys += [y for _, y in hull]
-                lo, hi = radius_range(seg, hull)
-                r_min, r_max = min(r_min, lo), max(r_max, hi)
+                radii = [hypot(x, y) for x, y in hull]
+                near = min(near, *radii)
+                far = max(far, radius_range(seg, hull)[1] if isinstance(seg, Arc) else max(radii))
                 length += length_bound(seg, hull)
-                area += doubled_area(seg)
             self._file(b, min(xs), min(ys), max(xs), max(ys))
         #: Per angular bucket, 1 while it has blocks pending.
         self._waiting = bytearray(1 if blocks else 0 for blocks in self._pending)
-        self.r_max = r_max * (1.0 + RADIUS_NOISE) + RADIUS_NOISE
-        self.r_min = max(0.0, r_min * (1.0 - RADIUS_NOISE) - RADIUS_NOISE)
+        self.r_max = far * (1.0 + RADIUS_NOISE) + RADIUS_NOISE
+        self._r_min: float | None = None
+        self._turn: float | None = None
         # An eighth of the outline's depth, or twice its mean chord: a cell holds a few chords
         # of each curve through it, and a gap of a tooth's depth spans a few cells.
-        self.cell = max(2.0 * length / samples, (self.r_max - self.r_min) / CELLS_PER_DEPTH, 1e-9)
+        self.cell = max(2.0 * length / samples, (self.r_max - near) / CELLS_PER_DEPTH, 1e-9)
         #: Per angular bucket, its chords as (x0, y0, dx, dy, |d|²).
         self.bins: list[list[tuple[float, float, float, float, float]]] = [[] for _ in range(buckets)]
         #: Per grid cell, its chords as (x0, y0, dx, dy, |d|², segment, t0, t1).
         self.cells: dict[tuple[int, int], list[_CellChord]] = {}
-        #: +1: the outline runs counter-clockwise (its inside on the left), −1 clockwise.
-        self.turn = 1.0 if area > 0.0 else -1.0
+
+    @property
+    def r_min(self) -> float:
+        """At most the least distance of the outline from the centre: the segments' hulls',
+        widened by float noise (made when first asked for)."""
+        if self._r_min is None:
+            lo = min(radius_range(seg, hull_points(seg))[0] for seg in self.segments)
+            self._r_min = max(0.0, lo * (1.0 - RADIUS_NOISE) - RADIUS_NOISE)
+        return self._r_min
+
+    @property
+    def turn(self) -> float:
+        """+1: the outline runs counter-clockwise (its inside on the left), −1 clockwise: the
+        sign of its area (made when first asked for)."""
+        if self._turn is None:
+            self._turn = 1.0 if sum(map(doubled_area, self.segments)) > 0.0 else -1.0
+        return self._turn
 
     def _file(self, b: int, x0: float, y0: float, x1: float, y1: float) -> None:
         """Note block b in the pending list of every bucket its chords can reach: those of the
@@ -527,8 +546,10 @@ def chord_sag(seg: Segment, n: int) -> float:
     if isinstance(seg, Arc):
         return seg.radius * (1.0 - math.cos(min(abs(seg.sweep) / n, math.pi) / 2.0))
     assert isinstance(seg, Cubic)
-    d1 = (seg.p0 - seg.p1 * 2.0 + seg.p2).norm()
-    d2 = (seg.p1 - seg.p2 * 2.0 + seg.p3).norm()
+    # (Q0 − Q1·2) + Q2 and (Q1 − Q2·2) + Q3 on floats, as the Vec operations do them.
+    (x0, y0), (x1, y1), (x2, y2), (x3, y3) = seg
+    d1 = math.hypot((x0 - x1 * 2.0) + x2, (y0 - y1 * 2.0) + y2)
+    d2 = math.hypot((x1 - x2 * 2.0) + x3, (y1 - y2 * 2.0) + y3)
     return 6.0 * max(d1, d2) / (8.0 * n * n)
 
 
