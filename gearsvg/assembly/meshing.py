@@ -331,10 +331,14 @@ class OutlineIndex:
     def scan(self, p: Vec) -> tuple[bool, float]:
         """(whether p is inside, an upper bound of its distance to the chords): its radial ray's
         crossings beyond it, and the nearest chord of its own angular bucket."""
-        px, py = p.x, p.y
+        inside, bound, _, _ = self._scan(p.x, p.y)
+        return inside, bound
+
+    def _scan(self, px: float, py: float) -> tuple[bool, float, float, int]:
+        """:meth:`scan` of (px, py), and its distance from the centre and its bucket."""
         r = math.hypot(px, py)
         if r == 0.0:
-            return True, math.inf
+            return True, math.inf, r, 0
         ux, uy = px / r, py / r
         k = int((math.atan2(py, px) % (2.0 * math.pi)) / (2.0 * math.pi) * self.n) % self.n
         if self._waiting[k]:
@@ -365,7 +369,7 @@ class OutlineIndex:
                 continue
             if (x0 + s_ * dx) * ux + (y0 + s_ * dy) * uy > r:
                 crossings += 1
-        return crossings % 2 == 1, bound
+        return crossings % 2 == 1, bound, r, k
 
     def depth(self, p: Vec, inside_within: float = math.inf, outside_within: float = math.inf) -> float:
         """The signed distance of p to the outline: positive inside, negative outside.
@@ -373,10 +377,10 @@ class OutlineIndex:
         Exact when it is under ``inside_within`` inside or ``outside_within`` outside; beyond
         that, any value at least that far, on the right side.
         """
-        inside, bound = self.scan(p)
+        px, py = p.x, p.y
+        inside, bound, r, k = self._scan(px, py)
         if bound == math.inf:
             return math.inf
-        px, py = p.x, p.y
         sag = self.sag
         # Within 3·sag of the nearer of the bound and what is asked for: every chord that can
         # hold the nearest point, and every chord within 2·sag of the nearest of them.
@@ -384,14 +388,14 @@ class OutlineIndex:
         if self._unmade:
             # Every block that can come within reach: a point within reach lies within
             # asin(reach/|p|) ≤ (π/2)·reach/|p| of p's polar angle.
-            r = math.hypot(px, py)
             n = self.n
             if reach >= r:
                 self._need(0, n - 1)
             else:
-                k = math.floor(math.atan2(py, px) / (2.0 * math.pi) * n)
                 m = math.ceil(reach / r * n / 4.0) + BUCKET_MARGIN
-                self._need(k - m, k + m)
+                lo, hi = k - m, k + m
+                if lo < 0 or hi >= n or self._waiting.find(1, lo, hi + 1) >= 0:
+                    self._need(lo, hi)
         # Every chord that can hold the nearest point: within reach of p, in the cells there.
         c = self.cell
         near = math.inf
@@ -474,8 +478,8 @@ class OutlineIndex:
         ``floor``; at or below it, any value at or below it."""
         cap = max(-floor, 0.0)
         if internal:
-            return -self.depth(p, inside_within=cap)
-        return self.depth(p, outside_within=cap)
+            return -self.depth(p, cap, math.inf)
+        return self.depth(p, math.inf, cap)
 
 
 #: Newton steps for the foot of a point on a cubic, from the nearest chord's parameter: it
@@ -606,10 +610,11 @@ def deepest(
     near.sort(key=itemgetter(0))
     best: Vec | None = None
     lookup = index.material_depth
+    new = tuple.__new__  # Vec(wx, wy) without the NamedTuple constructor's Python frame
     for _, most, p, wx, wy in near:
         if most <= worst:
             continue
-        d = lookup(Vec(wx, wy), internal, worst)
+        d = lookup(new(Vec, (wx, wy)), internal, worst)
         if d > worst:
             worst, best = d, p
     if isinstance(best, _Probe):
