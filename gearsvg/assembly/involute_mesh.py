@@ -34,7 +34,6 @@ from gearsvg.assembly.meshing import (
     PairSpec,
     deepest,
     outline_points,
-    rotated,
 )
 from gearsvg.errors import Notice
 from gearsvg.geometry import Contour, Vec
@@ -147,10 +146,15 @@ class _Mesh:
         p1, p2 = pair.pinion, pair.mate
         lo2, hi2 = sorted((p2.tip_radius_mm, p2.root_radius_mm))
         mate_turn = turn * pair.ratio
+        # The Vec arithmetic of (q + pin_c − mate_c).norm() and (rotated(q, c0, s0) + mate_c −
+        # pin_c).norm(), written out on floats in the same order: the same bits.
+        (pcx, pcy), (mcx, mcy) = pin_c, mate_c
+        hypot = math.hypot
         self.pin_points = []
         for q in pin_all:
-            r = math.hypot(q.x, q.y)
-            d = (q + pin_c - mate_c).norm()  # at turn 0, relative to the mate's centre
+            qx, qy = q
+            r = hypot(qx, qy)
+            d = hypot((qx + pcx) - mcx, (qy + pcy) - mcy)  # at turn 0, relative to the mate's centre
             slack = r * turn + shift
             if lo2 - slack <= d <= hi2 + slack:
                 self.pin_points.append(q)
@@ -158,8 +162,9 @@ class _Mesh:
         reach = p1.tip_radius_mm
         c0, s0 = math.cos(_mate_turn(pair, 0.0)), math.sin(_mate_turn(pair, 0.0))
         for q in mate_all:
-            r = math.hypot(q.x, q.y)
-            d = (rotated(q, c0, s0) + mate_c - pin_c).norm()
+            qx, qy = q
+            r = hypot(qx, qy)
+            d = hypot(((qx * c0 - qy * s0) + mcx) - pcx, ((qx * s0 + qy * c0) + mcy) - pcy)
             if d <= reach + r * mate_turn + shift:
                 self.mate_points.append(q)
 
