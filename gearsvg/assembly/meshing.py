@@ -140,8 +140,8 @@ class OutlineIndex:
     chords in a bucket or a cell (crossings are counted, distances minimised, candidates
     sorted): a look-up gives the same answer whatever was looked up before it.
 
-    Every chord lies between ``r_min`` and ``r_max`` from the centre (the least and the
-    greatest distance of the segments' hulls, widened by float noise), which bounds the
+    The outline lies between ``r_min`` and ``r_max`` from the centre (the least and the
+    greatest distance of its segments' hulls, widened by float noise), which bounds the
     distance of a point outside that annulus without looking at a chord
     (:meth:`depth_bound`).
     """
