@@ -70,8 +70,14 @@ class _Body:
         holes = profile_holes(spec.tooth)
         contours = holes or (toothed_contour(spec),)
         self.material: Material = _Pins(holes) if holes else OutlineIndex(contours[0])
+        # (p − near).norm() and p.norm(), on floats in the same order: the same bits.
+        nx, ny = near
+        hypot = math.hypot
         self.points = [
-            p for c in contours for p in outline_points(c, 16) if (p - near).norm() <= reach + p.norm() * turn
+            p
+            for c in contours
+            for p in outline_points(c, 16)
+            if hypot(p[0] - nx, p[1] - ny) <= reach + hypot(p[0], p[1]) * turn
         ]
 
     def deepest(
