@@ -328,14 +328,10 @@ class OutlineIndex:
             return r - self.r_min if r < self.r_min else math.inf
         return self.r_max - r if r > self.r_max else math.inf
 
-    def scan(self, p: Vec) -> tuple[bool, float]:
-        """(whether p is inside, an upper bound of its distance to the chords): its radial ray's
-        crossings beyond it, and the nearest chord of its own angular bucket."""
-        inside, bound, _, _ = self._scan(p.x, p.y)
-        return inside, bound
-
     def _scan(self, px: float, py: float) -> tuple[bool, float, float, int]:
-        """:meth:`scan` of (px, py), and its distance from the centre and its bucket."""
+        """(whether (px, py) is inside, an upper bound of its distance to the chords, its distance
+        from the centre, its angular bucket): its radial ray's crossings beyond it, and the
+        nearest chord of its own bucket."""
         r = math.hypot(px, py)
         if r == 0.0:
             return True, math.inf, r, 0
@@ -411,7 +407,7 @@ class OutlineIndex:
                     continue
                 for x0, y0, dx, dy, ll, j, ta, tb in held:
                     ex, ey = px - x0, py - y0
-                    # s = min(1, max(0, projection)), written out (as in scan).
+                    # s = min(1, max(0, projection)), written out (as in _scan).
                     if ll == 0.0:
                         s = 0.0
                     else:

@@ -88,13 +88,12 @@ def doubled_area(seg: Segment) -> float:
     A line: x0·y1 − x1·y0.  An arc of radius r and sweep θ: its chord's, plus r²(θ − sin θ)
     (twice the circular segment between them).  A cubic: three-point Gauss–Legendre, exact.
     """
-    (x0, y0), (x1, y1) = seg.start, seg.end
-    chord = x0 * y1 - x1 * y0
-    if isinstance(seg, Line):
-        return chord
-    if isinstance(seg, Arc):
+    if not isinstance(seg, Cubic):
+        (x0, y0), (x1, y1) = seg.start, seg.end
+        chord = x0 * y1 - x1 * y0
+        if isinstance(seg, Line):
+            return chord
         return chord + seg.radius * seg.radius * (seg.sweep - math.sin(seg.sweep))
-    assert isinstance(seg, Cubic)
     (x0, y0), (x1, y1), (x2, y2), (x3, y3) = seg
     total = 0.0
     for t, w in _GAUSS3:
