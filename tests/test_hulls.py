@@ -10,7 +10,7 @@ import pytest
 import shapely
 
 from gearsvg.geometry import ORIGIN, Arc, Cubic, Line, Vec
-from gearsvg.geometry.hulls import doubled_area, hull_points, length_bound, radius_range
+from gearsvg.geometry.hulls import doubled_area, hull_points, length_bound, radius_range, winds_round_centre
 from gearsvg.geometry.segments import Segment
 
 #: Samples per segment of the dense checks.
@@ -87,3 +87,38 @@ def test_doubled_areas_round_a_contour_are_twice_its_area() -> None:
     pts = _dense(cubic)
     shoelace = sum(a.x * b.y - b.x * a.y for a, b in itertools.pairwise([*pts, pts[0]]))
     assert doubled_area(cubic) + doubled_area(closing) == pytest.approx(shoelace, rel=1e-5)
+
+
+def _circle(centre: Vec, radius: float, pieces: int, ccw: bool = True) -> list[Segment]:
+    """A circle as ``pieces`` arcs (clockwise when not ``ccw``)."""
+    turn = 2.0 * math.pi / pieces * (1.0 if ccw else -1.0)
+    at = [centre + Vec(radius * math.cos(k * turn), radius * math.sin(k * turn)) for k in range(pieces)]
+    return [Arc.between(at[k], at[(k + 1) % pieces], centre, radius, ccw=ccw) for k in range(pieces)]
+
+
+@pytest.mark.parametrize(
+    ("segments", "winds"),
+    [
+        (_circle(ORIGIN, 5.0, 8), True),
+        (_circle(ORIGIN, 5.0, 8, ccw=False), True),
+        (_circle(Vec(1.0, 0.5), 5.0, 12), True),
+        (_circle(Vec(20.0, 0.0), 5.0, 8), False),
+        (_circle(Vec(0.0, -30.0), 5.0, 8), False),
+        # A half circle's box holds the centre: the turn along it is not known from its ends.
+        (_circle(ORIGIN, 5.0, 2), False),
+        (
+            [
+                Line(Vec(1.0, 1.0), Vec(-1.0, 1.0)),
+                Line(Vec(-1.0, 1.0), Vec(-1.0, -1.0)),
+                Line(Vec(-1.0, -1.0), Vec(1.0, -1.0)),
+                Line(Vec(1.0, -1.0), Vec(1.0, 1.0)),
+            ],
+            True,
+        ),
+    ],
+    ids=["circle", "clockwise", "off-centre-round-it", "beside-it", "below-it", "half-circles", "square"],
+)
+def test_a_run_winds_round_the_centre(segments: list[Segment], winds: bool) -> None:
+    """Summed turns of the polar angle, end to end: a whole turn round the centre, none beside
+    it; a segment whose box holds the centre says no."""
+    assert winds_round_centre(segments) is winds

@@ -321,8 +321,9 @@ def test_skipping_points_by_their_depth_bound_changes_nothing(
     teeth: int, mate: int, internal: bool, monkeypatch: pytest.MonkeyPatch
 ) -> None:
     """mesh_report's sweep skips a point whose radius alone shows it cannot be deeper than the
-    worst found so far (OutlineIndex.depth_bound); looking every point up gives the same report,
-    to the bit (measured afresh: the sweep and the drawn outlines are cached)."""
+    worst found so far (OutlineIndex.depth_bound), or the radii of the chords about its angle
+    (OutlineIndex.window_bound); looking every point up gives the same report, to the bit
+    (measured afresh: the sweep and the drawn outlines are cached)."""
     from gearsvg.assembly import involute_mesh
     from gearsvg.assembly.involute_mesh import make_pair, mesh_report
     from gearsvg.assembly.meshing import OutlineIndex
@@ -333,6 +334,7 @@ def test_skipping_points_by_their_depth_bound_changes_nothing(
     involute_mesh._turned.cache_clear()
     involute_mesh._drawn.cache_clear()
     monkeypatch.setattr(OutlineIndex, "depth_bound", lambda self, r, internal: math.inf)
+    monkeypatch.setattr(OutlineIndex, "window_bound", lambda self, x, y, r, internal, worst: math.inf)
     assert mesh_report(pair) == quick
 
 

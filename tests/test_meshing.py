@@ -4,6 +4,7 @@ whole, in any order of look-ups."""
 
 from __future__ import annotations
 
+import itertools
 import math
 import random
 
@@ -13,6 +14,7 @@ from gearsvg.assembly import involute_mesh, meshing
 from gearsvg.assembly.involute_mesh import make_pair, mesh_report
 from gearsvg.assembly.meshing import OutlineIndex, outline_points
 from gearsvg.geometry import Contour, Vec
+from gearsvg.geometry.segments import point_function
 from gearsvg.parts.gear import toothed_contour
 from gearsvg.parts.spec import GearSpec
 
@@ -115,3 +117,102 @@ def test_a_mesh_makes_only_the_teeth_near_it() -> None:
     made = sum(wheel._made)
     assert len(wheel._made) == 81
     assert 1 <= made <= 8
+
+
+#: The exact outline stands in for the drawn one as a polygon of this many points per segment.
+TRUTH_SAMPLES = 100
+
+#: Worst depths found so far (mm; negative: a gap) that the bound is asked against.
+WORSTS = [-0.5, -0.05, -0.01, 0.0, 0.02]
+
+
+def _truth(contour: Contour, internal: bool, probes: list[Vec]) -> tuple[list[float], float]:
+    """(each probe's material depth, how far the truth may err): from a dense polygon of the
+    exact outline (shapely: not the index's chords, buckets or feet), inside an external
+    gear's outline, outside a ring's; the error is twice the polygon's greatest sag, measured
+    at the middle of each of its edges."""
+    import numpy as np
+    import shapely
+
+    steps = range(TRUTH_SAMPLES + 1)
+    pieces = [[xy(i / TRUTH_SAMPLES) for i in steps] for xy in map(point_function, contour.segments)]
+    sag = max(
+        math.dist(xy((i + 0.5) / TRUTH_SAMPLES), ((x0 + x1) / 2.0, (y0 + y1) / 2.0))
+        for xy, piece in zip(map(point_function, contour.segments), pieces, strict=True)
+        for i, ((x0, y0), (x1, y1)) in enumerate(itertools.pairwise(piece))
+    )
+    polygon = shapely.Polygon([q for piece in pieces for q in piece[:-1]])
+    lines = shapely.linestrings(pieces)
+    tree = shapely.STRtree(lines)
+    xy = np.array([(p.x, p.y) for p in probes], dtype=float).reshape(-1, 2)
+    points = shapely.points(xy)
+    which, nearest = tree.query_nearest(points)
+    distance = np.full(len(probes), np.inf)
+    np.minimum.at(distance, which, shapely.distance(points[which], lines[nearest]))
+    inside = shapely.contains_xy(polygon, xy[:, 0], xy[:, 1])
+    signed = np.where(inside, distance, -distance)
+    return [float(d) for d in (-signed if internal else signed)], 2.0 * sag + 1e-9
+
+
+#: The outlines the window bound is tried on (the wheel's blocks of eight add nothing to the
+#: pinion's of one segment).
+WINDOWED = [name for name in OUTLINES if name != "wheel-81-tuple"]
+
+
+@pytest.mark.parametrize("name", WINDOWED, ids=WINDOWED)
+def test_the_window_bound_skips_no_point_that_could_be_deeper(
+    name: str, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """Wherever ``window_bound`` says a point is no deeper than the worst so far, the exact
+    outline agrees: its depth is at most that worst (against five worsts, at 300 points on,
+    near, off and about the outline, a ring's material outside its outline); and the bound
+    does skip points: with a gap of 0.05 mm the worst, half or more of those 0.1 mm or more out
+    of the material, and more of them than their radius alone (``depth_bound``) skips."""
+    contour = _outline(name, monkeypatch)
+    internal = name.startswith("ring")
+    index = OutlineIndex(contour)
+    assert index.encloses_centre
+    # And rings of points a tenth of a millimetre apart (at most 2,400 round), across tooth
+    # spaces and teeth and just beyond the tips (a ring's: within its tips), whose nearest
+    # outline may lie a few buckets away: a window too narrow would skip some of them.
+    lo, hi = index.r_min, index.r_max
+    middle = lo + 0.5 * (hi - lo)
+    radii = (lo - 0.3, lo - 0.1, middle) if internal else (middle, hi + 0.1, hi + 0.3)
+    count = min(2400, math.ceil(2.0 * math.pi * hi / 0.1))
+    across = [
+        Vec(s * math.cos(a), s * math.sin(a))
+        for i in range(count)
+        for s in radii
+        for a in [2.0 * math.pi * (i + 0.37) / count]
+    ]
+    probes = _probes(contour, 150)
+    everywhere = probes + across
+    skipped = [
+        (p, worst)
+        for p in everywhere
+        for worst in WORSTS
+        if index.window_bound(p.x, p.y, math.hypot(p.x, p.y), internal, worst) <= worst
+    ]
+    depths, slack = _truth(contour, internal, [p for p, _ in skipped] + probes)
+    assert slack < 1e-3
+    wrong = [(p, worst, d) for (p, worst), d in zip(skipped, depths, strict=False) if d > worst + slack]
+    assert wrong == []
+    out = by_window = by_radius = 0
+    for p, depth in zip(probes, depths[len(skipped) :], strict=True):
+        r = math.hypot(p.x, p.y)
+        if depth <= -0.1:
+            out += 1
+            by_window += index.window_bound(p.x, p.y, r, internal, -0.05) <= -0.05
+            by_radius += index.depth_bound(r, internal) <= -0.05
+    assert by_window >= out / 2
+    assert by_window > by_radius
+
+
+def test_an_outline_off_its_centre_is_never_bounded_by_its_window() -> None:
+    """An outline that does not wind round its centre (a gear moved off it, as a rack's lies
+    off the pinion's axle) may leave buckets without chords: no window bounds it."""
+    contour = toothed_contour(GearSpec(module_mm=2, teeth=12)).translated(40.0, 0.0)
+    index = OutlineIndex(contour)
+    assert not index.encloses_centre
+    far = [Vec(40.0 + 30.0 * math.cos(a / 10), 30.0 * math.sin(a / 10)) for a in range(63)]
+    assert all(index.window_bound(p.x, p.y, math.hypot(p.x, p.y), False, -0.1) == math.inf for p in far)

@@ -160,11 +160,11 @@ def test_the_sweep_looks_at_every_point_that_can_reach_the_mate(
     name: str, monkeypatch: pytest.MonkeyPatch
 ) -> None:
     """The sweep keeps only the points that can come near the other gear as they turn, and skips
-    those whose depth bound cannot raise the worst: the same answer, to the bit, as looking at
-    every point of both outlines, all of them looked up.  (The driven gear's points were once
-    chosen near the driver's centre as if the driven gear were not turned as it is drawn, on its
-    far side: the 60/8 pinion's roots were never looked at, and the least gap read 0.318 mm
-    where it is 0.270 mm.)"""
+    those whose depth bound (or window bound) cannot raise the worst: the same answer, to the
+    bit, as looking at every point of both outlines, all of them looked up.  (The driven gear's
+    points were once chosen near the driver's centre as if the driven gear were not turned as
+    it is drawn, on its far side: the 60/8 pinion's roots were never looked at, and the least
+    gap read 0.318 mm where it is 0.270 mm.)"""
     from gearsvg.assembly import profile_mesh
     from gearsvg.assembly.meshing import OutlineIndex
 
@@ -179,5 +179,6 @@ def test_the_sweep_looks_at_every_point_that_can_reach_the_mate(
     monkeypatch.setattr(profile_mesh._Body, "__init__", every_point)
     # No point skipped by its depth bound either, in an outline or in pins.
     monkeypatch.setattr(OutlineIndex, "depth_bound", lambda self, r, internal: math.inf)
+    monkeypatch.setattr(OutlineIndex, "window_bound", lambda self, x, y, r, internal, worst: math.inf)
     monkeypatch.setattr(profile_mesh._Pins, "depth_bound", lambda self, r, internal: math.inf)
     assert profile_mesh.rotation_overlap(pair) == quick

@@ -2,12 +2,15 @@
 
 from __future__ import annotations
 
+import math
 from pathlib import Path
 
 import pytest
 from click.testing import CliRunner
 
+from gearsvg.assembly import rack_pair
 from gearsvg.assembly.involute_mesh import make_pair, mesh_report
+from gearsvg.assembly.meshing import OutlineIndex
 from gearsvg.assembly.rack_pair import make_rack_pair, rack_pair_parts, rack_report
 from gearsvg.cli import cli
 from gearsvg.parts.spec import GearSpec
@@ -93,3 +96,15 @@ def test_the_rack_collision_cause_is_data() -> None:
     refusal = rack_collision_refusal(rep)
     assert refusal is not None and refusal.cause == "collision" and refusal.options == ("allow-collision",)
     assert f"({rep.collision_cause})" in refusal
+
+
+@pytest.mark.parametrize("z", [6, 18], ids=["z6-undercut", "z18"])
+def test_skipping_points_by_their_bounds_changes_nothing(z: int, monkeypatch: pytest.MonkeyPatch) -> None:
+    """The rack's sweep skips points by their radius and by the chords about their angle (the
+    pinion's index winds round its axle; the rack's does not, and is never window-bounded):
+    looking every point up gives the same overlap, to the bit."""
+    pair = make_rack_pair(GearSpec(module_mm=2, teeth=z), 12, 0.08)
+    quick = rack_pair._rack_overlap(pair)
+    monkeypatch.setattr(OutlineIndex, "depth_bound", lambda self, r, internal: math.inf)
+    monkeypatch.setattr(OutlineIndex, "window_bound", lambda self, x, y, r, internal, worst: math.inf)
+    assert rack_pair._rack_overlap(pair) == quick

@@ -15,8 +15,9 @@ from operator import itemgetter
 from typing import Protocol
 
 from gearsvg.errors import Notice
-from gearsvg.geometry import Arc, Contour, Cubic, Line, Segment, Vec
-from gearsvg.geometry.hulls import doubled_area, hull_points, length_bound, radius_range
+from gearsvg.geometry import Arc, Contour, Line, Segment, Vec
+from gearsvg.geometry.chords import chord_sag, segment_foot
+from gearsvg.geometry.hulls import doubled_area, hull_points, length_bound, radius_range, winds_round_centre
 from gearsvg.geometry.patterns import Pattern
 from gearsvg.geometry.search import golden_section_min
 from gearsvg.geometry.segments import point_function
@@ -55,6 +56,11 @@ BUCKET_MARGIN = 3
 #: Relative (and absolute, mm) widening of the hulls' radii and boxes: the chords' sample
 #: points are computed, and may stray from the exact hull by a few units in the last place.
 RADIUS_NOISE = 1e-12
+
+#: Angular buckets each side of a point, at most, whose chords' radii bound its depth
+#: (:meth:`OutlineIndex.window_bound`): wider windows cost more to scan than the look-ups
+#: they save.
+WINDOW_BUCKETS = 16
 
 #: Golden-section steps that search a sampled curve between its samples for the deepest point
 #: (or the least gap): 0.618^16 narrows a sample step to 5e-4 of it, and the depth near its
@@ -191,6 +197,15 @@ class OutlineIndex:
         self.bins: list[list[tuple[float, float, float, float, float]]] = [[] for _ in range(buckets)]
         #: Per grid cell, its chords as (x0, y0, dx, dy, |d|², segment, t0, t1).
         self.cells: dict[tuple[int, int], list[_CellChord]] = {}
+        #: Per angular bucket, the greatest distance of an end of its chords from the centre,
+        #: and the least distance of a chord (filed with the chords).
+        self._far = [-math.inf] * buckets
+        self._near = [math.inf] * buckets
+        self._encloses: bool | None = None
+        self._bucket_angle = 2.0 * math.pi / buckets
+        # Nearer the centre than this, a chord point may lie in another bucket than the outline
+        # point within sag of it.
+        self._sag_radius = self.sag / math.sin(self._bucket_angle) + self.sag
 
     @property
     def r_min(self) -> float:
@@ -208,6 +223,14 @@ class OutlineIndex:
         if self._turn is None:
             self._turn = 1.0 if sum(map(doubled_area, self.segments)) > 0.0 else -1.0
         return self._turn
+
+    @property
+    def encloses_centre(self) -> bool:
+        """Whether the outline winds round its centre (gearsvg.geometry.hulls.winds_round_centre;
+        made when first asked for)."""
+        if self._encloses is None:
+            self._encloses = winds_round_centre(self.segments)
+        return self._encloses
 
     def _file(self, b: int, x0: float, y0: float, x1: float, y1: float) -> None:
         """Note block b in the pending list of every bucket its chords can reach: those of the
@@ -284,8 +307,11 @@ class OutlineIndex:
         two_pi = 2.0 * math.pi
         pi = math.pi
         bins, cells, c = self.bins, self.cells, self.cell
+        far, near = self._far, self._near
         floor = math.floor
+        hypot = math.hypot
         angles = [math.atan2(y, x) for x, y in pts]
+        radii = [hypot(x, y) for x, y in pts]
         for i in range(len(params)):
             i1 = i + 1
             (x0, y0), (x1, y1) = pts[i], pts[i1]
@@ -297,8 +323,18 @@ class OutlineIndex:
             dx, dy = x1 - x0, y1 - y0
             ll = dx * dx + dy * dy
             bucketed = (x0, y0, dx, dy, ll)
+            r0, r1 = radii[i], radii[i1]
+            out = r0 if r0 > r1 else r1
+            # The centre's distance to the chord: its projection, clamped to the chord.
+            s = 0.0 if ll == 0.0 else -(x0 * dx + y0 * dy) / ll
+            inn = r0 if s <= 0.0 else r1 if s >= 1.0 else hypot(x0 + s * dx, y0 + s * dy)
             for k in range(k0, k1 + 1):
-                bins[k % buckets].append(bucketed)
+                kk = k % buckets
+                bins[kk].append(bucketed)
+                if out > far[kk]:
+                    far[kk] = out
+                if inn < near[kk]:
+                    near[kk] = inn
             j, ta, tb = params[i]
             chord = (x0, y0, dx, dy, ll, j, ta, tb)
             gx0, gx1 = floor(x0 / c), floor(x1 / c)
@@ -327,6 +363,59 @@ class OutlineIndex:
         if internal:
             return r - self.r_min if r < self.r_min else math.inf
         return self.r_max - r if r > self.r_max else math.inf
+
+    def window_bound(self, px: float, py: float, r: float, internal: bool, worst: float) -> float:
+        """An upper bound of :meth:`material_depth` at p = (px, py), r = |p|, that is no deeper
+        than ``worst`` wherever the radii of the chords about p's angle show p that far out of
+        the material; else inf.
+
+        Let c = max(−worst, 0) and take the m buckets each side of p's bucket k, with
+        r·sin(m·w) ≥ c for buckets of angle w (sin x ≥ 2x/π).  An outline point q of those
+        buckets lies within ``sag`` of a chord point q′ of buckets k − m − 1..k + m + 1 (|q′|
+        ≥ sag/sin w puts q′ within a bucket of q), so |q| ≤ R, the greatest chord end there
+        plus sag; any other outline point lies at least m·w from p's angle, at least r·sin(m·w)
+        ≥ c from p.  So beyond R, p is outside the outline (its ray crosses nothing) by at
+        least min(r − R, c).  A ring's outline, winding round its centre and clear of it by
+        more than sag/sin w + sag, lies at least ρ (the least chord distance there, less sag)
+        from the centre in those buckets: within ρ, p is on the centre's side, inside the
+        outline, out of the ring's material, by at least min(ρ − r, c).  Either margin is
+        also at least 3·sag, where the chords' crossings (not the foot's side) decide.
+        """
+        if r == 0.0:
+            return math.inf
+        cap = -worst if worst < 0.0 else 0.0
+        n = self.n
+        turn = cap * (math.pi / 2.0) / (r * self._bucket_angle) * (1.0 + 1e-9)
+        if turn >= WINDOW_BUCKETS:
+            return math.inf
+        enclosed = self._encloses
+        if enclosed is None:
+            enclosed = self.encloses_centre
+        if not enclosed:
+            return math.inf
+        m = math.ceil(turn) + 1
+        if m * self._bucket_angle > math.pi / 2.0:
+            return math.inf  # sin x ≥ 2x/π holds up to a quarter turn
+        k = int((math.atan2(py, px) % (2.0 * math.pi)) / (2.0 * math.pi) * n) % n
+        lo, hi = k - m - 1, k + m + 2
+        if lo < 0 or hi > n or self._waiting.find(1, lo, hi) >= 0:
+            self._need(lo, hi - 1)
+        radii = self._near if internal else self._far
+        if lo < 0:
+            window = radii[lo % n :] + radii[:hi]
+        elif hi > n:
+            window = radii[lo:] + radii[: hi - n]
+        else:
+            window = radii[lo:hi]
+        sag = self.sag
+        least = max(cap, 3.0 * sag)
+        if internal:
+            if self.r_min <= self._sag_radius:
+                return math.inf
+            rho = (min(window) - sag) * (1.0 - RADIUS_NOISE) - RADIUS_NOISE
+            return -cap if rho - r >= least else math.inf
+        big = (max(max(window), self._sag_radius) + sag) * (1.0 + RADIUS_NOISE) + RADIUS_NOISE
+        return -cap if r - big >= least else math.inf
 
     def _scan(self, px: float, py: float) -> tuple[bool, float, float, int]:
         """(whether (px, py) is inside, an upper bound of its distance to the chords, its distance
@@ -478,81 +567,6 @@ class OutlineIndex:
         return self.depth(p, math.inf, cap)
 
 
-#: Newton steps for the foot of a point on a cubic, from the nearest chord's parameter: it
-#: converges in 3 or 4; what is left is float noise.
-FOOT_STEPS = 12
-
-
-def segment_foot(seg: Segment, p: Vec, t: float) -> float:
-    """The parameter of the point of ``seg`` nearest p, from a start ``t`` near it.
-
-    A line: the projection, clamped to its ends.  An arc: the polar angle of p about its centre,
-    clamped to its sweep.  A cubic B: Newton on (B − p)·B′ = 0, whose derivative is
-    |B′|² + (B − p)·B″, clamped to [0, 1].
-    """
-    if isinstance(seg, Line):
-        d = seg.end - seg.start
-        ll = d.dot(d)
-        return 0.0 if ll == 0.0 else min(1.0, max(0.0, (p - seg.start).dot(d) / ll))
-    if isinstance(seg, Arc):
-        a = (p - seg.center).angle() - seg.start_angle
-        u = (a % (2.0 * math.pi)) / seg.sweep if seg.sweep > 0 else -((-a) % (2.0 * math.pi)) / seg.sweep
-        if u <= 1.0:
-            return u
-        # Beyond the sweep: the nearer end.
-        return 1.0 if (p - seg.end).norm() < (p - seg.start).norm() else 0.0
-    assert isinstance(seg, Cubic)
-    # Cubic.point and .derivative and the Vec arithmetic, written out on floats: the same
-    # operations in the same order (so the same bits), without a Vec for each of them.
-    (x0, y0), (x1, y1), (x2, y2), (x3, y3) = seg
-    px, py = p
-    # B′'s differences and B″'s second differences do not change with t.
-    ax, ay, bx, by, cx, cy = x1 - x0, y1 - y0, x2 - x1, y2 - y1, x3 - x2, y3 - y2
-    sx, sy = x2 - x1 * 2.0 + x0, y2 - y1 * 2.0 + y0
-    qx, qy = x3 - x2 * 2.0 + x1, y3 - y2 * 2.0 + y1
-    for _ in range(FOOT_STEPS):
-        u = 1.0 - t
-        if t == 0.0:
-            ex, ey = x0 - px, y0 - py
-        elif t == 1.0:
-            ex, ey = x3 - px, y3 - py
-        else:
-            b0, b1, b2, b3 = u * u * u, 3.0 * u * u * t, 3.0 * u * t * t, t * t * t
-            ex = (b0 * x0 + b1 * x1 + b2 * x2 + b3 * x3) - px
-            ey = (b0 * y0 + b1 * y1 + b2 * y2 + b3 * y3) - py
-        w0, w1, w2 = u * u, 2.0 * u * t, t * t
-        dx, dy = (ax * w0 + bx * w1 + cx * w2) * 3.0, (ay * w0 + by * w1 + cy * w2) * 3.0
-        ddx, ddy = (sx * u + qx * t) * 6.0, (sy * u + qy * t) * 6.0
-        f, df = ex * dx + ey * dy, (dx * dx + dy * dy) + (ex * ddx + ey * ddy)
-        if df <= 0.0:
-            break
-        nt = min(1.0, max(0.0, t - f / df))
-        if abs(nt - t) < 1e-13:
-            t = nt
-            break
-        t = nt
-    return t
-
-
-def chord_sag(seg: Segment, n: int) -> float:
-    """How far ``n`` equal parameter steps' chords may stray from ``seg``.
-
-    A line: 0.  An arc of radius r: a chord of angle δ sags r(1 − cos(δ/2)).  A cubic of
-    control points Q0..Q3: a chord over a parameter step h is within h²·max|B''|/8 of it, and
-    |B''| ≤ 6·max(|Q0 − 2Q1 + Q2|, |Q1 − 2Q2 + Q3|).
-    """
-    if isinstance(seg, Line):
-        return 0.0
-    if isinstance(seg, Arc):
-        return seg.radius * (1.0 - math.cos(min(abs(seg.sweep) / n, math.pi) / 2.0))
-    assert isinstance(seg, Cubic)
-    # (Q0 − Q1·2) + Q2 and (Q1 − Q2·2) + Q3 on floats, as the Vec operations do them.
-    (x0, y0), (x1, y1), (x2, y2), (x3, y3) = seg
-    d1 = math.hypot((x0 - x1 * 2.0) + x2, (y0 - y1 * 2.0) + y2)
-    d2 = math.hypot((x1 - x2 * 2.0) + x3, (y1 - y2 * 2.0) + y3)
-    return 6.0 * max(d1, d2) / (8.0 * n * n)
-
-
 class Material(Protocol):
     """What :func:`deepest` looks a point up in: an :class:`OutlineIndex`, or a gear's pins
     (gearsvg.assembly.profile_mesh)."""
@@ -560,6 +574,8 @@ class Material(Protocol):
     def material_depth(self, p: Vec, internal: bool, floor: float) -> float: ...
 
     def depth_bound(self, r: float, internal: bool) -> float: ...
+
+    def window_bound(self, px: float, py: float, r: float, internal: bool, worst: float) -> float: ...
 
 
 def deepest(
@@ -590,7 +606,7 @@ def deepest(
     bound = index.depth_bound
     hypot = math.hypot
     #: (sort key, depth bound, point, placed x, placed y)
-    near: list[tuple[float, float, Vec, float, float]] = []
+    near: list[tuple[float, float, Vec, float, float, float]] = []
     for p in points:
         px, py = p
         # The same operations, in the same order, as rotated(rotated(p, c1, s1) + a - b, c2, s2).
@@ -600,15 +616,16 @@ def deepest(
         r = hypot(wx, wy)
         most = bound(r, internal)
         if most > worst:
-            near.append((-r if internal else r, most, p, wx, wy))
+            near.append((-r if internal else r, most, p, wx, wy, r))
     # The points nearest the material's centre first (a ring's: farthest), likeliest the
     # deepest: the others are then looked up only as far as they could still be deeper.
     near.sort(key=itemgetter(0))
     best: Vec | None = None
     lookup = index.material_depth
+    window = index.window_bound
     new = tuple.__new__  # Vec(wx, wy) without the NamedTuple constructor's Python frame
-    for _, most, p, wx, wy in near:
-        if most <= worst:
+    for _, most, p, wx, wy, r in near:
+        if most <= worst or window(wx, wy, r, internal, worst) <= worst:
             continue
         d = lookup(new(Vec, (wx, wy)), internal, worst)
         if d > worst:

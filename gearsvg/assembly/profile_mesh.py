@@ -59,6 +59,9 @@ class _Pins:
     def depth_bound(self, r: float, internal: bool) -> float:
         return self.radius - abs(r - self.circle)
 
+    def window_bound(self, px: float, py: float, r: float, internal: bool, worst: float) -> float:
+        return math.inf
+
 
 class _Body:
     """A gear's meshing material in its own frame: an indexed toothed outline, or pins (the

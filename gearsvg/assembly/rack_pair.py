@@ -207,6 +207,9 @@ class _RackMaterial:
     def depth_bound(self, r: float, internal: bool) -> float:
         return self.index.depth_bound(r, internal)
 
+    def window_bound(self, px: float, py: float, r: float, internal: bool, worst: float) -> float:
+        return self.index.window_bound(px, py, r, internal, worst)
+
 
 def _rack_overlap(pair: RackPairSpec, steps: int = 40) -> float:
     """Deepest overlap (mm) of the pinion's drawn outline and the rack's over one pitch, or

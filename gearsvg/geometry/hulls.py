@@ -1,6 +1,7 @@
 """What bounds a segment before it is sampled: points whose convex hull holds it, the least
 and the greatest distance of its points from the origin, a bound of its length, and the
-integral of x dy − y dx along it (Green: summed round a closed contour, twice its area).
+integral of x dy − y dx along it (Green: summed round a closed contour, twice its area), and
+whether a closed run of segments winds round the centre.
 
 The mesh check's outline index (gearsvg.assembly.meshing.OutlineIndex) reads them to file a
 block of segments before making its chords.
@@ -9,6 +10,7 @@ block of segments before making its chords.
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 
 from gearsvg.geometry.segments import Arc, Cubic, Line, Segment
 
@@ -113,3 +115,19 @@ def origin_distance(a: tuple[float, float], b: tuple[float, float]) -> float:
     ll = dx * dx + dy * dy
     s = 0.0 if ll == 0.0 else min(1.0, max(0.0, -(a[0] * dx + a[1] * dy) / ll))
     return math.hypot(a[0] + s * dx, a[1] + s * dy)
+
+
+def winds_round_centre(segments: Sequence[Segment]) -> bool:
+    """Whether a closed run of segments winds round the centre: the polar angle's turn along
+    each segment, from its start to its end, summed, is a whole turn.  Each segment's hull's
+    box must be clear of the centre (a box clear of it spans under half a turn, so the turn is
+    the difference of the end angles taken within ±π); False where one holds the centre."""
+    total = 0.0
+    for seg in segments:
+        hull = hull_points(seg)
+        xs, ys = [x for x, _ in hull], [y for _, y in hull]
+        if min(xs) <= 0.0 <= max(xs) and min(ys) <= 0.0 <= max(ys):
+            return False
+        (x0, y0), (x1, y1) = seg.start, seg.end
+        total += (math.atan2(y1, x1) - math.atan2(y0, x0) + math.pi) % (2.0 * math.pi) - math.pi
+    return abs(total) > math.pi
