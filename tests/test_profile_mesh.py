@@ -181,4 +181,5 @@ def test_the_sweep_looks_at_every_point_that_can_reach_the_mate(
     monkeypatch.setattr(OutlineIndex, "depth_bound", lambda self, r, internal: math.inf)
     monkeypatch.setattr(OutlineIndex, "window_bound", lambda self, x, y, r, internal, worst: math.inf)
     monkeypatch.setattr(profile_mesh._Pins, "depth_bound", lambda self, r, internal: math.inf)
+    profile_mesh.rotation_overlap.cache_clear()  # measured afresh: the sweep is cached
     assert profile_mesh.rotation_overlap(pair) == quick

@@ -12,6 +12,7 @@ its pins: their circles are its material in the mesh, not the disc.
 from __future__ import annotations
 
 import math
+from functools import lru_cache
 
 from gearsvg.assembly.meshing import (
     OVERLAP_TOLERANCE_PER_MODULE,
@@ -121,8 +122,12 @@ class _Pair:
         return self.driver.deepest(self.driven.points, (cu, su, self.mate_c, origin, ct, -st), worst)
 
 
+@lru_cache(maxsize=16)
 def rotation_overlap(pair: PairSpec, steps: int = 40) -> tuple[float, float]:
-    """(at rest, worst through one pitch of the driver): the deepest penetration in mm."""
+    """(at rest, worst through one pitch of the driver): the deepest penetration in mm.
+
+    A function of the pair alone (cached, as the involute's sweep is: a command or a batch that
+    draws a pair twice, as SVG and as DXF, measures it once)."""
     mesh = _Pair(pair)
     pitch = 2.0 * math.pi / pair.pinion.teeth
     at_rest = mesh.overlap(0.0)
