@@ -13,7 +13,8 @@ machine slows both alike): the time of ``python -c "import click, svgwrite"`` or
 ``python -c "import click, ezdxf"``, the libraries' own start-up.  (A DXF run can beat its
 floor: gearsvg pauses the garbage collector while it works and freezes it before the exit, so
 that neither walks every object that importing ezdxf made.)  A warm-up run first writes the
-bytecode caches, as installing the package does.
+bytecode caches, as installing the package does (not in ``--quick``, a smoke test that checks
+no timing).
 
 It prints a Markdown table, with PASS or MISS against each target, and the machine:
 
@@ -442,7 +443,7 @@ def main(argv: Sequence[str] | None = None) -> int:
             for fmt in FLOOR_LIBRARY:
                 startup[f"baseline {fmt}"] = startup[fmt]
                 envs[f"baseline {fmt}"] = child_env(args.baseline.resolve())
-        t, cpu = timed(startup, runs, cwd, envs=envs)
+        t, cpu = timed(startup, runs, cwd, warm=not args.quick, envs=envs)
         for fmt, lib in FLOOR_LIBRARY.items():
             ratio = t[fmt] / t[f"floor {fmt}"]
             row(
