@@ -149,7 +149,8 @@ class OutlineIndex:
     The outline lies between ``r_min`` and ``r_max`` from the centre (the least and the
     greatest distance of its segments' hulls, widened by float noise), which bounds the
     distance of a point outside that annulus without looking at a chord
-    (:meth:`depth_bound`).
+    (:meth:`depth_bound`); each bucket's greatest and least chord radii bound it closer, about
+    the point's own angle (:meth:`window_bound`).
     """
 
     def __init__(self, contour: Contour, per_segment: int = 24, buckets: int = 4096) -> None:
@@ -589,8 +590,9 @@ def deepest(
     as turn₂(turn₁(p) + a − b): place = (cos₁, sin₁, a, b, cos₂, sin₂).  The depth is the
     signed Euclidean distance to the material's boundary (negative: the gap to it).
 
-    A point whose ``depth_bound`` is no deeper than ``worst`` cannot raise it and is not looked
-    up: the result is the same as looking up every point.  Where the deepest is one of
+    A point whose ``depth_bound`` (its radius alone) or ``window_bound`` (the chords about its
+    angle) is no deeper than ``worst`` cannot raise it and is not looked up: the result is the
+    same as looking up every point.  Where the deepest is one of
     :func:`outline_points`, the curve it was sampled from is searched about it by golden
     section: between samples two curves come closer than at them.
     """

@@ -61,6 +61,7 @@ class _Pins:
         return self.radius - abs(r - self.circle)
 
     def window_bound(self, px: float, py: float, r: float, internal: bool, worst: float) -> float:
+        """No bound: a pin's depth is exact, and as cheap to measure."""
         return math.inf
 
 
@@ -126,8 +127,9 @@ class _Pair:
 def rotation_overlap(pair: PairSpec, steps: int = 40) -> tuple[float, float]:
     """(at rest, worst through one pitch of the driver): the deepest penetration in mm.
 
-    A function of the pair alone (cached, as the involute's sweep is: a command or a batch that
-    draws a pair twice, as SVG and as DXF, measures it once)."""
+    A function of the pair alone, its outlines as drawn (cached, as the involute's sweep is: a
+    command or a batch that measures one pair twice measures it once; a DXF's arcs are another
+    pair's outlines than an SVG's cubics)."""
     mesh = _Pair(pair)
     pitch = 2.0 * math.pi / pair.pinion.teeth
     at_rest = mesh.overlap(0.0)
