@@ -1,6 +1,7 @@
 """The outline index of every mesh check (gearsvg.assembly.meshing.OutlineIndex): made a block
 of segments at a time, as look-ups need them, and giving the same answers as an index made
-whole, in any order of look-ups."""
+whole, in any order of look-ups; and its window bound, which skips no point that the exact
+outline puts deeper than the worst so far."""
 
 from __future__ import annotations
 
