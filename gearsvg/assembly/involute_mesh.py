@@ -146,7 +146,7 @@ class _Mesh:
         p1, p2 = pair.pinion, pair.mate
         lo2, hi2 = sorted((p2.tip_radius_mm, p2.root_radius_mm))
         mate_turn = turn * pair.ratio
-        # The Vec arithmetic of (q + pin_c − mate_c).norm() and (rotated(q, c0, s0) + mate_c −
+        # The Vec arithmetic of (q + pin_c − mate_c).norm() and (q turned by c0, s0 + mate_c −
         # pin_c).norm(), written out on floats in the same order: the same bits.
         (pcx, pcy), (mcx, mcy) = pin_c, mate_c
         hypot = math.hypot

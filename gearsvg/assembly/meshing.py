@@ -33,7 +33,6 @@ __all__ = [
     "PairSpec",
     "deepest",
     "outline_points",
-    "rotated",
 ]
 
 
@@ -326,7 +325,8 @@ class OutlineIndex:
             bucketed = (x0, y0, dx, dy, ll)
             r0, r1 = radii[i], radii[i1]
             out = r0 if r0 > r1 else r1
-            # The centre's distance to the chord: its projection, clamped to the chord.
+            # The centre's distance to the chord (geometry.hulls.origin_distance), from the ends'
+            # radii already made: calling it costs 1 % of a pair's whole command.
             s = 0.0 if ll == 0.0 else -(x0 * dx + y0 * dy) / ll
             inn = r0 if s <= 0.0 else r1 if s >= 1.0 else hypot(x0 + s * dx, y0 + s * dy)
             for k in range(k0, k1 + 1):
@@ -389,10 +389,12 @@ class OutlineIndex:
         turn = cap * (math.pi / 2.0) / (r * self._bucket_angle) * (1.0 + 1e-9)
         if turn >= WINDOW_BUCKETS:
             return math.inf
+        # The property's cache read by hand: its call, once per point looked at, costs 0.4 % of
+        # a pair's whole command.
         enclosed = self._encloses
         if enclosed is None:
             enclosed = self.encloses_centre
-        if not enclosed:
+        if not enclosed or (internal and self.r_min <= self._sag_radius):
             return math.inf
         m = math.ceil(turn) + 1
         if m * self._bucket_angle > math.pi / 2.0:
@@ -411,8 +413,6 @@ class OutlineIndex:
         sag = self.sag
         least = max(cap, 3.0 * sag)
         if internal:
-            if self.r_min <= self._sag_radius:
-                return math.inf
             rho = (min(window) - sag) * (1.0 - RADIUS_NOISE) - RADIUS_NOISE
             return -cap if rho - r >= least else math.inf
         big = (max(max(window), self._sag_radius) + sag) * (1.0 + RADIUS_NOISE) + RADIUS_NOISE
@@ -599,7 +599,7 @@ def deepest(
     c1, s1, a, b, c2, s2 = place
 
     def placed(p: Vec) -> Vec:
-        # The same operations, in the same order, as rotated(rotated(p, c1, s1) + a - b, c2, s2).
+        # turn₂(turn₁(p) + a − b), each turn (x·c − y·s, x·s + y·c), in the order written.
         x = (p.x * c1 - p.y * s1 + a.x) - b.x
         y = (p.x * s1 + p.y * c1 + a.y) - b.y
         return Vec(x * c2 - y * s2, x * s2 + y * c2)
@@ -611,7 +611,7 @@ def deepest(
     near: list[tuple[float, float, Vec, float, float, float]] = []
     for p in points:
         px, py = p
-        # The same operations, in the same order, as rotated(rotated(p, c1, s1) + a - b, c2, s2).
+        # turn₂(turn₁(p) + a − b), each turn (x·c − y·s, x·s + y·c), in the order written.
         x = (px * c1 - py * s1 + ax) - bx
         y = (px * s1 + py * c1 + ay) - by
         wx, wy = x * c2 - y * s2, x * s2 + y * c2
@@ -644,11 +644,6 @@ def deepest(
             found = golden_section_min(shallowness, lo, hi, REFINE_STEPS)
             worst = max(worst, -found.fx)
     return worst
-
-
-def rotated(p: Vec, c: float, s: float) -> Vec:
-    """p turned about the origin by the angle whose cosine and sine are c and s."""
-    return Vec(p.x * c - p.y * s, p.x * s + p.y * c)
 
 
 class _Probe(Vec):
