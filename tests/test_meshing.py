@@ -5,7 +5,6 @@ outline puts deeper than the worst so far."""
 
 from __future__ import annotations
 
-import itertools
 import math
 import random
 
@@ -15,7 +14,6 @@ from gearsvg.assembly import involute_mesh, meshing
 from gearsvg.assembly.involute_mesh import make_pair, mesh_report
 from gearsvg.assembly.meshing import OutlineIndex, outline_points
 from gearsvg.geometry import Contour, Vec
-from gearsvg.geometry.segments import point_function
 from gearsvg.parts.gear import toothed_contour
 from gearsvg.parts.spec import GearSpec
 
@@ -120,30 +118,39 @@ def test_a_mesh_makes_only_the_teeth_near_it() -> None:
     assert 1 <= made <= 8
 
 
-#: The exact outline stands in for the drawn one as a polygon of this many points per segment.
-TRUTH_SAMPLES = 100
-
 #: Worst depths found so far (mm; negative: a gap) that the bound is asked against.
 WORSTS = [-0.5, -0.05, -0.01, 0.0, 0.02]
 
+#: Points of the truth polygon per run of it indexed for the nearest look-up.
+TRUTH_RUN = 16
+
 
 def _truth(contour: Contour, internal: bool, probes: list[Vec]) -> tuple[list[float], float]:
-    """(each probe's material depth, how far the truth may err): from a dense polygon of the
-    exact outline (shapely: not the index's chords, buckets or feet), inside an external
-    gear's outline, outside a ring's; the error is twice the polygon's greatest sag, measured
-    at the middle of each of its edges."""
+    """(each probe's material depth, how far the truth may err): from the oracle's polygon of
+    the outline (tests.meshcheck.contour_points: not the index's chords, buckets or feet) by
+    shapely, inside an external gear's outline, outside a ring's.  The error is twice the
+    polygon's sag: its arcs' chords' (ARC_SAGITTA_MM), and its cubics' over 1/CUBIC_SAMPLES of
+    the parameter, h²·max|B″|/8 with |B″| ≤ 6·max|Q0 − 2Q1 + Q2|, |Q1 − 2Q2 + Q3|."""
     import numpy as np
     import shapely
 
-    steps = range(TRUTH_SAMPLES + 1)
-    pieces = [[xy(i / TRUTH_SAMPLES) for i in steps] for xy in map(point_function, contour.segments)]
-    sag = max(
-        math.dist(xy((i + 0.5) / TRUTH_SAMPLES), ((x0 + x1) / 2.0, (y0 + y1) / 2.0))
-        for xy, piece in zip(map(point_function, contour.segments), pieces, strict=True)
-        for i, ((x0, y0), (x1, y1)) in enumerate(itertools.pairwise(piece))
+    from tests.meshcheck import ARC_SAGITTA_MM, CUBIC_SAMPLES, contour_points
+    from tests.oracle import pieces_of
+
+    sag = ARC_SAGITTA_MM
+    for piece in pieces_of(contour):
+        if piece.kind == "cubic":
+            (x0, y0), (x1, y1), (x2, y2), (x3, y3) = piece.pts
+            bend = max(
+                math.hypot(x0 - 2 * x1 + x2, y0 - 2 * y1 + y2), math.hypot(x1 - 2 * x2 + x3, y1 - 2 * y2 + y3)
+            )
+            sag = max(sag, 6.0 * bend / (8.0 * CUBIC_SAMPLES**2))
+    ring = contour_points(contour)
+    polygon = shapely.Polygon(ring)
+    closed = np.vstack([ring, ring[:1]])
+    lines = np.array(
+        [shapely.LineString(closed[i : i + TRUTH_RUN + 1]) for i in range(0, len(ring), TRUTH_RUN)]
     )
-    polygon = shapely.Polygon([q for piece in pieces for q in piece[:-1]])
-    lines = shapely.linestrings(pieces)
     tree = shapely.STRtree(lines)
     xy = np.array([(p.x, p.y) for p in probes], dtype=float).reshape(-1, 2)
     points = shapely.points(xy)
