@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import itertools
 import math
+from collections.abc import Callable
 
 import numpy as np
 import pytest
@@ -25,7 +26,7 @@ from gearsvg.profiles.cycloid import (
     pair_backlash_mm,
     pointed_addendum_factor,
 )
-from gearsvg.profiles.epicycloid import EPICYCLOID_STEP_TOLERANCE, Epicycloid
+from gearsvg.profiles.epicycloid import EPICYCLOID_STEP_TOLERANCE, Epicycloid, _foot_function
 
 # --------------------------------------------------------------------------- the standard's tables
 
@@ -498,8 +499,9 @@ def test_a_round_top_with_kerf_has_no_corner_shorter_than_the_rounding(
 # --------------------------------------------------------------------------- the foot's Newton loop
 
 #: Points near the 60/8 clock wheel's flank and the hint each fit sought its foot from, where
-#: the iteration (below the float steps' tolerance) ends each way it can: a step under the
-#: tolerance, all FOOT_ITERATIONS steps wandering by ulps, or cycling with period 2, 3 or 9.
+#: the iteration, at a tolerance below the float steps (FINER_STOP), ends each way it can: a
+#: step under the tolerance, all FOOT_ITERATIONS steps wandering by ulps, or cycling with
+#: period 2, 3 or 9.  At the drawn tolerance every one of them converges.
 FOOT_CASES = {
     "converges": ("0x1.8170c47c7baeep+4", "-0x1.405248fbcc100p-1", "0x1.a1259cc408133p-8"),
     "wanders": ("0x1.8064f295118d5p+4", "-0x1.41cd5c7fa4ae9p-1", "0x1.1619132d5ab77p-9"),
@@ -508,18 +510,53 @@ FOOT_CASES = {
     "cycle-9": ("0x1.80eb1ab23ebe4p+4", "-0x1.415989fe45698p-1", "0x1.1619132d5ab77p-8"),
 }
 
+#: A step tolerance below the float spacing of t, at which the cases above wander and cycle.
+FINER_STOP = 1e-16
 
-@pytest.mark.parametrize("px, py, hint", FOOT_CASES.values(), ids=FOOT_CASES.keys())
-def test_foot_is_newton_root_on_its_residual_bit_for_bit(px: str, py: str, hint: str) -> None:
-    """Epicycloid.foot is gearsvg.geometry.search.newton_root on h(t) = (E(t) − p)·u(φ(t)),
-    h′(t) = v(t) + φ′·(E − p)·u(φ + π/2), from the curve's own E, v and u(φ): the same float."""
-    curve = Epicycloid(24.0, 1.6, -math.pi / 120)
-    p = Vec(float.fromhex(px), float.fromhex(py))
+#: Newton steps a foot from a fit's own hint needs at the drawn tolerance: quadratic
+#: convergence from within the piece takes 3 to 7 (a wandering one ran all 40).
+CONVERGED_STEPS = 10
+
+FOOT_TOLERANCES = {"drawn": EPICYCLOID_STEP_TOLERANCE, "finer": FINER_STOP}
+
+
+def foot_residual(curve: Epicycloid, p: Vec, calls: list[int]) -> Callable[[float], tuple[float, float]]:
+    """h(t) = (E(t) − p)·u(φ(t)), h′(t) = v(t) + φ′·(E − p)·u(φ + π/2), from the curve's own
+    E, v and u(φ), counting its calls in ``calls``."""
 
     def residual(t: float) -> tuple[float, float]:
+        calls.append(1)
         e, u = curve.base_point(t), curve.tangent(t)
         dx, dy = e.x - p.x, e.y - p.y
         return dx * u.x + dy * u.y, curve.speed(t) + curve.turn_rate * (-dx * u.y + dy * u.x)
 
-    want = newton_root(residual, float.fromhex(hint), EPICYCLOID_STEP_TOLERANCE)
-    assert curve.foot(p, float.fromhex(hint)).hex() == want.hex()
+    return residual
+
+
+@pytest.mark.parametrize("tolerance", FOOT_TOLERANCES.values(), ids=FOOT_TOLERANCES.keys())
+@pytest.mark.parametrize("px, py, hint", FOOT_CASES.values(), ids=FOOT_CASES.keys())
+def test_foot_is_newton_root_on_its_residual_bit_for_bit(
+    px: str, py: str, hint: str, tolerance: float
+) -> None:
+    """Epicycloid.foot's loop is gearsvg.geometry.search.newton_root on the residual: the same
+    float, at the drawn tolerance and at one where the iteration wanders and cycles."""
+    curve = Epicycloid(24.0, 1.6, -math.pi / 120)
+    p = Vec(float.fromhex(px), float.fromhex(py))
+    want = newton_root(foot_residual(curve, p, []), float.fromhex(hint), tolerance)
+    assert _foot_function(curve)(p.x, p.y, float.fromhex(hint), tol=tolerance).hex() == want.hex()
+    if tolerance == EPICYCLOID_STEP_TOLERANCE:
+        assert curve.foot(p, float.fromhex(hint)).hex() == want.hex()
+
+
+@pytest.mark.parametrize("px, py, hint", FOOT_CASES.values(), ids=FOOT_CASES.keys())
+def test_foot_converges_at_the_drawn_tolerance(px: str, py: str, hint: str) -> None:
+    """At EPICYCLOID_STEP_TOLERANCE the points that wander or cycle below the float spacing
+    stop within CONVERGED_STEPS steps, at a root whose residual is float noise."""
+    curve = Epicycloid(24.0, 1.6, -math.pi / 120)
+    p = Vec(float.fromhex(px), float.fromhex(py))
+    calls: list[int] = []
+    t = newton_root(foot_residual(curve, p, calls), float.fromhex(hint), EPICYCLOID_STEP_TOLERANCE)
+    assert len(calls) <= CONVERGED_STEPS
+    # The foot as the finer stop finds it is the same point, to float noise of the radius 24.
+    finer = newton_root(foot_residual(curve, p, []), float.fromhex(hint), FINER_STOP)
+    assert (curve.base_point(t) - curve.base_point(finer)).norm() < 1e-13

@@ -31,12 +31,12 @@ TOLERANCE_PER_MODULE = 5e-5
 #: Segments shorter than this fraction of the module are left out (as gearsvg.profiles.involute_tooth).
 DEGENERATE_FRACTION = 1e-9
 
-#: The foot point's Newton iteration stops after a step under this fraction of (1 + |t|):
-#: finer than the other curves' (gearsvg.geometry.search.FOOT_STEP_TOLERANCE) and below the
-#: float spacing of t ≳ 1, so that a converged iteration may go on by ulps up to
-#: FOOT_ITERATIONS; kept, as a coarser stop moves feet by an ulp and with them the last bits
-#: of the fitted pieces.
-EPICYCLOID_STEP_TOLERANCE = 1e-16
+#: The foot point's Newton iteration stops after a step under this fraction of (1 + |t|).
+#: Newton's steps shrink quadratically, so after a step δ the root is about δ² away, far under
+#: the float spacing of t once δ is this small.  A finer stop (1e-16 once) lies below that
+#: spacing: a converged iteration then went on by ulps, near the cusp by many, for up to
+#: FOOT_ITERATIONS steps (one foot in six, half the steps of every cycloidal and lantern fit).
+EPICYCLOID_STEP_TOLERANCE = 1e-13
 
 #: Bisection steps for parameters found by search (2⁻²⁰⁰ of the span: to the last bit).
 BISECTIONS = 200
