@@ -122,13 +122,24 @@ def epicycloid(big: float, rho: float, origin: float, t: np.ndarray) -> tuple[np
     )
 
 
+#: Samples of the arch that each point's Newton search starts from, the nearest of them (by
+#: brute force, in blocks of NEAREST_BLOCK points).  101 give the same distances as 20001 to
+#: 3e-14 mm on every point these tests check, 51 do not (1 µm off): 401 keep a margin of four.
+ARCH_SAMPLES = 401
+NEAREST_BLOCK = 4096
+
+
 def distance_to_epicycloid(points: np.ndarray, big: float, rho: float, origin: float) -> np.ndarray:
-    """Each point's distance to the epicycloid's first arch, t ∈ [0, πρ/R]: the nearest of a
-    dense sampling, then Newton on (E(t) − p)·E′(t) = 0."""
+    """Each point's distance to the epicycloid's first arch, t ∈ [0, πρ/R]: the nearest of
+    ARCH_SAMPLES samples, then Newton on (E(t) − p)·E′(t) = 0."""
     t_hi = math.pi * rho / big
-    t = np.linspace(0.0, t_hi, 20001)
-    nearest = shapely.STRtree(shapely.points(epicycloid(big, rho, origin, t)[0]))
-    tt = t[nearest.query_nearest(shapely.points(points), all_matches=False)[1]]
+    t = np.linspace(0.0, t_hi, ARCH_SAMPLES)
+    e = epicycloid(big, rho, origin, t)[0]
+    tt = np.empty(len(points))
+    for i in range(0, len(points), NEAREST_BLOCK):
+        p = points[i : i + NEAREST_BLOCK]
+        d2 = (p[:, None, 0] - e[None, :, 0]) ** 2 + (p[:, None, 1] - e[None, :, 1]) ** 2
+        tt[i : i + NEAREST_BLOCK] = t[np.argmin(d2, axis=1)]
     for _ in range(8):
         e, e1, e2 = epicycloid(big, rho, origin, tt)
         diff = e - points
