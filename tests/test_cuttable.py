@@ -7,6 +7,8 @@ apart by more than TOUCH_MM.
 
 from __future__ import annotations
 
+import itertools
+import math
 from pathlib import Path
 
 import pytest
@@ -20,14 +22,72 @@ from tests.readback import svg_outlines
 TOUCH_MM = 0.005
 
 
+def box_gap(p: tuple[float, ...], q: tuple[float, ...]) -> float:
+    """The distance between two bounding boxes (x0, y0, x1, y1): no more than the distance
+    between anything inside them, and 0 where they overlap."""
+    return math.hypot(max(p[0] - q[2], q[0] - p[2], 0.0), max(p[1] - q[3], q[1] - p[3], 0.0))
+
+
 def least_gap_mm(data: bytes) -> float:
+    """The least distance between two of the file's cut paths (shapely's), after asserting
+    that no two cross or touch.  Paths whose boxes lie apart cannot meet, and are measured
+    only while their boxes' gap is under the least so far: the same least, about a third of
+    the time on a train's tens of paths."""
     rings = [LinearRing(o.points) for o in svg_outlines(data, 1e-4)]
-    least = float("inf")
-    for i, a in enumerate(rings):
-        for b in rings[i + 1 :]:
-            assert not a.intersects(b), "two cut paths cross or touch"
-            least = min(least, a.distance(b))
+    boxes = [ring.bounds for ring in rings]
+    pairs = sorted(
+        (box_gap(boxes[i], boxes[j]), i, j) for i in range(len(rings)) for j in range(i + 1, len(rings))
+    )
+    for gap, i, j in pairs:
+        assert gap > 0.0 or not rings[i].intersects(rings[j]), "two cut paths cross or touch"
+    least = math.inf
+    for gap, i, j in pairs:
+        if gap >= least:
+            break
+        least = min(least, rings[i].distance(rings[j]))
     return least
+
+
+def circles_svg(*circles: tuple[float, float, float]) -> bytes:
+    """An SVG of cut circles (x, y, r), each a path of two half arcs."""
+    paths = "".join(
+        f'<path id="cut{i}" d="M {x - r} {y} A {r} {r} 0 1 0 {x + r} {y} A {r} {r} 0 1 0 {x - r} {y} Z"'
+        ' fill="none" stroke="black"/>'
+        for i, (x, y, r) in enumerate(circles)
+    )
+    return (
+        '<svg xmlns="http://www.w3.org/2000/svg" width="100mm" height="100mm" viewBox="0 0 100 100">'
+        f"{paths}</svg>"
+    ).encode()
+
+
+GAPS = {
+    # (circles, the least gap between them, or None where two cross or touch)
+    "apart": ([(20, 20, 5), (40, 20, 5), (80, 80, 3)], 10.0),
+    "nested": ([(50, 50, 20), (50, 50, 5), (80, 80, 3)], 15.0),
+    "nested-off-centre": ([(50, 50, 20), (60, 50, 5)], 5.0),
+    "far-box-first": ([(10, 10, 2), (90, 90, 2), (50, 50, 30), (50, 50, 29)], 1.0),
+    # The nested pair's boxes overlap (gap 0, distance 15); the small pair's lie 14 apart.
+    "nearer-pair-later": ([(50, 50, 20), (50, 50, 5), (5, 90, 2), (23, 90, 2)], 14.0),
+    "crossing": ([(20, 20, 5), (28, 20, 5)], None),
+    "touching": ([(20, 20, 5), (30, 20, 5)], None),
+}
+
+
+@pytest.mark.parametrize(("circles", "gap"), GAPS.values(), ids=GAPS.keys())
+def test_least_gap_is_the_least_over_every_pair(
+    circles: list[tuple[float, float, float]], gap: float | None
+) -> None:
+    """least_gap_mm skips pairs by their boxes: it still finds the least of shapely's distances
+    over all pairs, and still refuses two paths that cross or touch."""
+    data = circles_svg(*circles)
+    if gap is None:
+        with pytest.raises(AssertionError, match="two cut paths cross or touch"):
+            least_gap_mm(data)
+        return
+    rings = [LinearRing(o.points) for o in svg_outlines(data, 1e-4)]
+    every = min(a.distance(b) for a, b in itertools.combinations(rings, 2))
+    assert least_gap_mm(data) == every == pytest.approx(gap, abs=1e-3)
 
 
 CUT = [
