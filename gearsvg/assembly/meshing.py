@@ -159,8 +159,10 @@ class OutlineIndex:
         count = len(segs)
         size = len(segs.period) if isinstance(segs, Pattern) else BLOCK_SEGMENTS
         self._blocks = [(j0, min(j0 + size, count)) for j0 in range(0, count, size)]
-        #: Per angular bucket, the blocks not yet made whose chords can reach it.
-        self._pending: list[list[int]] = [[] for _ in range(buckets)]
+        #: Per angular bucket, the blocks not yet made whose chords can reach it, and 1 while it
+        #: has any.  () until it has one: 4,096 empty lists an index cost more than its filing.
+        self._pending: list[list[int] | tuple[()]] = [()] * buckets
+        self._waiting = bytearray(buckets)
         self._made = [False] * len(self._blocks)
         self._unmade = len(self._blocks)
         self.sag = 0.0
@@ -185,16 +187,14 @@ class OutlineIndex:
                 far = max(far, radius_range(seg, hull)[1] if isinstance(seg, Arc) else max(radii))
                 length += length_bound(seg, hull)
             self._file(b, min(xs), min(ys), max(xs), max(ys))
-        #: Per angular bucket, 1 while it has blocks pending.
-        self._waiting = bytearray(1 if blocks else 0 for blocks in self._pending)
         self.r_max = far * (1.0 + RADIUS_NOISE) + RADIUS_NOISE
         self._r_min: float | None = None
         self._turn: float | None = None
         # An eighth of the outline's depth, or twice its mean chord: a cell holds a few chords
         # of each curve through it, and a gap of a tooth's depth spans a few cells.
         self.cell = max(2.0 * length / samples, (self.r_max - near) / CELLS_PER_DEPTH, 1e-9)
-        #: Per angular bucket, its chords as (x0, y0, dx, dy, |d|²).
-        self.bins: list[list[tuple[float, float, float, float, float]]] = [[] for _ in range(buckets)]
+        #: Per angular bucket, its chords as (x0, y0, dx, dy, |d|²) (() until one is filed).
+        self.bins: list[list[tuple[float, float, float, float, float]] | tuple[()]] = [()] * buckets
         #: Per grid cell, its chords as (x0, y0, dx, dy, |d|², segment, t0, t1).
         self.cells: dict[tuple[int, int], list[_CellChord]] = {}
         #: Per angular bucket, the greatest distance of an end of its chords from the centre,
@@ -252,9 +252,14 @@ class OutlineIndex:
             last = math.floor((mid + max(turns)) / (2.0 * math.pi) * n) + BUCKET_MARGIN
             if last - first >= n - 1:
                 first, last = 0, n - 1
-        pending = self._pending
+        pending, waiting = self._pending, self._waiting
         for k in range(first, last + 1):
-            pending[k % n].append(b)
+            kk = k % n
+            blocks = pending[kk]
+            if blocks:
+                blocks.append(b)
+            else:
+                pending[kk], waiting[kk] = [b], 1
 
     def _need(self, first: int, last: int) -> None:
         """Make every block whose chords can reach buckets first..last (taken round the turn)."""
@@ -279,7 +284,7 @@ class OutlineIndex:
                     for b in pending[k]:
                         if not made[b]:
                             self._make(b)
-                    pending[k].clear()
+                    pending[k] = ()
                     waiting[k] = 0
 
     def _make(self, b: int) -> None:
@@ -331,7 +336,10 @@ class OutlineIndex:
             inn = r0 if s <= 0.0 else r1 if s >= 1.0 else hypot(x0 + s * dx, y0 + s * dy)
             for k in range(k0, k1 + 1):
                 kk = k % buckets
-                bins[kk].append(bucketed)
+                if filed := bins[kk]:
+                    filed.append(bucketed)
+                else:
+                    bins[kk] = [bucketed]
                 if out > far[kk]:
                     far[kk] = out
                 if inn < near[kk]:
