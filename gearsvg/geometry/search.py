@@ -36,8 +36,8 @@ GOLDEN = (math.sqrt(5.0) - 1.0) / 2.0
 #: Newton steps allowed when a point's foot on an exact curve is sought.  From a hint within
 #: the fitted piece it converges in 3 to 5 steps; what is left then is float noise, and a
 #: step tolerance finer than the parameter's own spacing can leave it stepping back and forth
-#: by an ulp until this limit ends it.  40, the most any of the
-#: curves' own copies allowed: with it every outline is drawn as before, to the bit.
+#: by an ulp until this limit ends it.  40, the most any of the curves' own copies allowed:
+#: with it every outline is drawn as before, to the bit.
 FOOT_ITERATIONS = 40
 
 #: A Newton step smaller than this fraction of (1 + |t|) is at the float limit: stop.

@@ -33,9 +33,9 @@ DEGENERATE_FRACTION = 1e-9
 
 #: The foot point's Newton iteration stops after a step under this fraction of (1 + |t|).
 #: Newton's steps shrink quadratically, so after a step δ the root is about δ² away, far under
-#: the float spacing of t once δ is this small.  A finer stop (1e-16 once) lies below that
-#: spacing: a converged iteration then went on by ulps, near the cusp by many, for up to
-#: FOOT_ITERATIONS steps (one foot in six, half the steps of every cycloidal and lantern fit).
+#: the float spacing of t once δ is this small.  A stop below that spacing (1e-16) leaves a
+#: converged iteration stepping by ulps, near the cusp by many, for up to FOOT_ITERATIONS
+#: steps: one foot in six did, half the steps of a cycloidal or lantern fit.
 EPICYCLOID_STEP_TOLERANCE = 1e-13
 
 #: Bisection steps for parameters found by search (2⁻²⁰⁰ of the span: to the last bit).
