@@ -551,7 +551,7 @@ def test_foot_is_newton_root_on_its_residual_bit_for_bit(
 @pytest.mark.parametrize("px, py, hint", FOOT_CASES.values(), ids=FOOT_CASES.keys())
 def test_foot_converges_at_the_drawn_tolerance(px: str, py: str, hint: str) -> None:
     """At EPICYCLOID_STEP_TOLERANCE the points that wander or cycle below the float spacing
-    stop within CONVERGED_STEPS steps, at a root whose residual is float noise."""
+    stop within CONVERGED_STEPS steps, at the point the finer stop finds, to float noise."""
     curve = Epicycloid(24.0, 1.6, -math.pi / 120)
     p = Vec(float.fromhex(px), float.fromhex(py))
     calls: list[int] = []
