@@ -16,7 +16,7 @@ from typing import Protocol
 
 from gearsvg.errors import Notice
 from gearsvg.geometry import Arc, Contour, Line, Segment, Vec
-from gearsvg.geometry.chords import chord_sag, segment_foot
+from gearsvg.geometry.chords import Probe, chord_sag, outline_points, segment_foot
 from gearsvg.geometry.hulls import doubled_area, hull_points, length_bound, radius_range, winds_round_centre
 from gearsvg.geometry.patterns import Pattern
 from gearsvg.geometry.search import golden_section_min
@@ -640,7 +640,7 @@ def deepest(
         d = lookup(new(Vec, (wx, wy)), internal, worst)
         if d > worst:
             worst, best = d, p
-    if isinstance(best, _Probe):
+    if isinstance(best, Probe):
         for seg, lo, hi in best.around:
             # The depth changes no faster than the point moves, so over the span it stays above
             # this floor, and is looked up exactly throughout.
@@ -652,30 +652,6 @@ def deepest(
             found = golden_section_min(shallowness, lo, hi, REFINE_STEPS)
             worst = max(worst, -found.fx)
     return worst
-
-
-class _Probe(Vec):
-    """A point of :func:`outline_points`, with where it was sampled: ``around`` holds the
-    (segment, from, to) parameter spans between it and its neighbouring samples."""
-
-    around: tuple[tuple[Segment, float, float], ...]
-
-
-def outline_points(contour: Contour, per_segment: int = 12) -> list[Vec]:
-    """Points along the contour: each line's start, ``per_segment`` per curve."""
-    out: list[Vec] = []
-    segs = contour.segments
-    for j, seg in enumerate(segs):
-        n = 1 if isinstance(seg, Line) else per_segment
-        before = segs[j - 1]
-        nb = 1 if isinstance(before, Line) else per_segment
-        xy = point_function(seg)  # seg.point's own values, without a Vec for each
-        for i in range(n):
-            p = _Probe(*xy(i / n))
-            ahead = (seg, i / n, min(1.0, (i + 1) / n))
-            p.around = ((seg, (i - 1) / n, ahead[2]),) if i else ((before, 1.0 - 1.0 / nb, 1.0), ahead)
-            out.append(p)
-    return out
 
 
 @frozen

@@ -1,17 +1,20 @@
 """A segment's chords and its nearest points: how far equal parameter steps' chords may stray
-from it (the mesh check samples outlines so), and the foot of a point's normal on it.
+from it (the mesh check samples outlines so), the foot of a point's normal on it, and the
+points a contour is probed at, each with the spans about it.
 
-The mesh check's outline index (gearsvg.assembly.meshing.OutlineIndex) reads both.
+The mesh check (gearsvg.assembly.meshing: its OutlineIndex, and deepest) reads them.
 """
 
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 
-from gearsvg.geometry.segments import Arc, Cubic, Line, Segment
+from gearsvg.geometry.contours import Contour
+from gearsvg.geometry.segments import Arc, Cubic, Line, Segment, point_function
 from gearsvg.geometry.vectors import Vec
 
-__all__ = ["FOOT_STEPS", "chord_sag", "segment_foot"]
+__all__ = ["FOOT_STEPS", "Probe", "chord_sag", "outline_points", "segment_foot"]
 
 
 #: Newton steps for the foot of a point on a cubic, from the nearest chord's parameter: it
@@ -87,3 +90,32 @@ def chord_sag(seg: Segment, n: int) -> float:
     d1 = math.hypot((x0 - x1 * 2.0) + x2, (y0 - y1 * 2.0) + y2)
     d2 = math.hypot((x1 - x2 * 2.0) + x3, (y1 - y2 * 2.0) + y3)
     return 6.0 * max(d1, d2) / (8.0 * n * n)
+
+
+class Probe(Vec):
+    """A point of :func:`outline_points`, with where it was sampled: ``around`` holds the
+    (segment, from, to) parameter spans between it and its neighbouring samples."""
+
+    around: tuple[tuple[Segment, float, float], ...]
+
+
+def outline_points(
+    contour: Contour, per_segment: int = 12, keep: Callable[[Segment], bool] | None = None
+) -> list[Vec]:
+    """Points along the contour: each line's start, ``per_segment`` per curve (of the segments
+    ``keep`` keeps, by default all)."""
+    out: list[Vec] = []
+    segs = contour.segments
+    for j, seg in enumerate(segs):
+        if keep is not None and not keep(seg):
+            continue
+        n = 1 if isinstance(seg, Line) else per_segment
+        before = segs[j - 1]
+        nb = 1 if isinstance(before, Line) else per_segment
+        xy = point_function(seg)  # seg.point's own values, without a Vec for each
+        for i in range(n):
+            p = Probe(*xy(i / n))
+            ahead = (seg, i / n, min(1.0, (i + 1) / n))
+            p.around = ((seg, (i - 1) / n, ahead[2]),) if i else ((before, 1.0 - 1.0 / nb, 1.0), ahead)
+            out.append(p)
+    return out
