@@ -311,6 +311,57 @@ def test_sampled_outline_is_the_oracles_points(root: str) -> None:
     assert [tuple(p) for p in got.tolist()] == expected
 
 
+#: (pinion teeth, mate teeth, ring, turn in pinion pitches, shift in modules) of the motions
+#: whose reachable points are compared: a sweep's, a ring's radial assembly, overlap_depth's.
+REACHABLE = {
+    "24-52-sweep": (24, 52, False, 1.0, 0.0),
+    "10-30-sweep": (10, 30, False, 1.0, 0.0),
+    "ring-22-42-sweep": (22, 42, True, 1.0, 0.0),
+    "ring-22-42-pushed-in": (22, 42, True, 0.0, 3.2),
+    "ring-12-48-turned-and-shifted": (12, 48, True, 2.5, 0.7),
+    "6-40-turned-far": (6, 40, False, 3.0, 1.0),
+}
+
+
+@pytest.mark.parametrize(
+    ("teeth", "mate", "internal", "pitches", "shift"), REACHABLE.values(), ids=REACHABLE.keys()
+)
+def test_the_points_probed_are_every_point_that_can_reach_the_mate(
+    teeth: int, mate: int, internal: bool, pitches: float, shift: float
+) -> None:
+    """Only segments whose bounding disc can hold a reachable point are probed: the points
+    kept are those of the whole outline's probes that can come within reach over the motion."""
+    from gearsvg.assembly.involute_mesh import _as_drawn_by_default, _mate_turn, _Mesh
+    from gearsvg.assembly.meshing import outline_points
+
+    pair = _as_drawn_by_default(
+        make_pair(GearSpec(module_mm=2, teeth=teeth), mate, 0.08, "center", {"internal": internal})
+    )
+    turn, shift_mm = pitches * 2 * math.pi / teeth, shift * 2
+    mesh = _Mesh(pair, turn, shift_mm)
+    (pcx, pcy), (mcx, mcy) = mesh.pin_c, mesh.mate_c
+    lo2, hi2 = sorted((pair.mate.tip_radius_mm, pair.mate.root_radius_mm))
+    # Each point's own test, as _Mesh writes it (its radius, its distance from the other centre).
+    pins = [
+        q
+        for q in outline_points(mesh.pin_contour)
+        if lo2 - (math.hypot(*q) * turn + shift_mm)
+        <= math.hypot((q.x + pcx) - mcx, (q.y + pcy) - mcy)
+        <= hi2 + (math.hypot(*q) * turn + shift_mm)
+    ]
+    c0, s0 = math.cos(_mate_turn(pair, 0.0)), math.sin(_mate_turn(pair, 0.0))
+    mates = [
+        q
+        for q in outline_points(mesh.mate_contour)
+        if math.hypot(((q.x * c0 - q.y * s0) + mcx) - pcx, ((q.x * s0 + q.y * c0) + mcy) - pcy)
+        <= pair.pinion.tip_radius_mm + math.hypot(*q) * (turn * pair.ratio) + shift_mm
+    ]
+    assert 0 < len(mesh.pin_points) == len(pins) and 0 < len(mesh.mate_points) == len(mates)
+    # The same points, to the bit, in the same order (every probe's spans too).
+    assert [(tuple(q), q.around) for q in mesh.pin_points] == [(tuple(q), q.around) for q in pins]
+    assert [(tuple(q), q.around) for q in mesh.mate_points] == [(tuple(q), q.around) for q in mates]
+
+
 @pytest.mark.parametrize(
     ("teeth", "mate", "internal"),
     [(24, 52, False), (6, 40, False), (22, 42, True)],

@@ -36,7 +36,8 @@ from gearsvg.assembly.meshing import (
     outline_points,
 )
 from gearsvg.errors import Notice
-from gearsvg.geometry import Contour, Vec
+from gearsvg.geometry import Contour, Segment, Vec
+from gearsvg.geometry.hulls import hull_points
 from gearsvg.limits import DEFAULT_BACKLASH_PER_MODULE
 from gearsvg.numfmt import fmt_mm
 from gearsvg.parts.checks import gear_warnings
@@ -141,8 +142,8 @@ class _Mesh:
         mate_c = Vec(0.0, 0.0) if pair.internal else Vec(a, 0.0)
         self.pin_c, self.mate_c = pin_c, mate_c
         pin, mate = (_drawn(GearSpec(tooth=g.tooth)) for g in (pair.pinion, pair.mate))
-        self.pin_contour, self.pin_profile, pin_all = pin
-        self.mate_contour, self.mate_profile, mate_all = mate
+        self.pin_contour, self.pin_profile = pin
+        self.mate_contour, self.mate_profile = mate
         p1, p2 = pair.pinion, pair.mate
         lo2, hi2 = sorted((p2.tip_radius_mm, p2.root_radius_mm))
         mate_turn = turn * pair.ratio
@@ -150,8 +151,18 @@ class _Mesh:
         # pin_c).norm(), written out on floats in the same order: the same bits.
         (pcx, pcy), (mcx, mcy) = pin_c, mate_c
         hypot = math.hypot
+
+        # A segment's points lie in its hull, so within ρ of its hull's mean c: their distance
+        # from the other centre is that of c ± ρ, their radius at most |c| + ρ.  Only segments
+        # that can hold a point kept below are probed (widened by float noise).
+        def pin_keeps(seg: Segment) -> bool:
+            (cx, cy), rho = _disc(seg)
+            d = hypot((cx + pcx) - mcx, (cy + pcy) - mcy)
+            slack = (hypot(cx, cy) + rho) * turn + shift + rho + _NOISE * (1.0 + d)
+            return lo2 - slack <= d <= hi2 + slack
+
         self.pin_points = []
-        for q in pin_all:
+        for q in outline_points(self.pin_contour, PROBES_PER_SEGMENT, pin_keeps):
             qx, qy = q
             r = hypot(qx, qy)
             d = hypot((qx + pcx) - mcx, (qy + pcy) - mcy)  # at turn 0, relative to the mate's centre
@@ -161,7 +172,13 @@ class _Mesh:
         self.mate_points = []
         reach = p1.tip_radius_mm
         c0, s0 = math.cos(_mate_turn(pair, 0.0)), math.sin(_mate_turn(pair, 0.0))
-        for q in mate_all:
+
+        def mate_keeps(seg: Segment) -> bool:
+            (cx, cy), rho = _disc(seg)
+            d = hypot(((cx * c0 - cy * s0) + mcx) - pcx, ((cx * s0 + cy * c0) + mcy) - pcy)
+            return d - rho - _NOISE * (1.0 + d) <= reach + (hypot(cx, cy) + rho) * mate_turn + shift
+
+        for q in outline_points(self.mate_contour, PROBES_PER_SEGMENT, mate_keeps):
             qx, qy = q
             r = hypot(qx, qy)
             d = hypot(((qx * c0 - qy * s0) + mcx) - pcx, ((qx * s0 + qy * c0) + mcy) - pcy)
@@ -169,16 +186,32 @@ class _Mesh:
                 self.mate_points.append(q)
 
 
+#: The points of each curve of an outline that the mesh check looks up (a line's start alone).
+PROBES_PER_SEGMENT = 12
+
+#: Relative float noise allowed for in a segment's bounding disc: its points, and the
+#: distances of both, are computed with a few roundings each.
+_NOISE = 1e-9
+
+
+def _disc(seg: Segment) -> tuple[tuple[float, float], float]:
+    """A disc holding ``seg``: about the mean of its hull's points, to the farthest of them."""
+    hull = hull_points(seg)
+    cx = sum(x for x, _ in hull) / len(hull)
+    cy = sum(y for _, y in hull) / len(hull)
+    return (cx, cy), max(math.hypot(x - cx, y - cy) for x, y in hull)
+
+
 @lru_cache(maxsize=8)
-def _drawn(gear: GearSpec) -> tuple[Contour, OutlineIndex, tuple[Vec, ...]]:
-    """A gear's toothed outline drawn the default way (judged_as_drawn_by_default), its
-    :class:`OutlineIndex` and its :func:`outline_points`: functions of its teeth alone (``gear``
-    has no body), whatever motion they are turned through (cached: a sweep's positions, and a
-    planetary set's two pairs, share them)."""
+def _drawn(gear: GearSpec) -> tuple[Contour, OutlineIndex]:
+    """A gear's toothed outline drawn the default way (judged_as_drawn_by_default) and its
+    :class:`OutlineIndex`: functions of its teeth alone (``gear`` has no body), whatever motion
+    they are turned through (cached: a sweep's positions, and a planetary set's two pairs,
+    share them)."""
     from gearsvg.parts.gear import judged_as_drawn_by_default, toothed_contour
 
     contour = toothed_contour(judged_as_drawn_by_default(gear))
-    return contour, OutlineIndex(contour), tuple(outline_points(contour))
+    return contour, OutlineIndex(contour)
 
 
 def _mate_turn(pair: PairSpec, pinion_turn: float) -> float:
