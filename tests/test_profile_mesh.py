@@ -155,6 +155,38 @@ def test_transmission_error_through_a_pitch(name: str) -> None:
 
 
 @pytest.mark.parametrize("name", list(PAIRS))
+def test_the_points_probed_are_every_point_that_can_reach_the_mate(name: str) -> None:
+    """Each body probes only the segments whose bounding disc can hold a point that comes
+    within reach: its points are those of the whole outlines' probes that do, to the bit, in
+    the same order (with the spans about each)."""
+    from gearsvg.assembly import profile_mesh
+    from gearsvg.assembly.meshing import outline_points
+    from gearsvg.parts.gear import toothed_contour
+    from gearsvg.profiles.registry import profile_holes
+
+    profile, m, z, mate, kw = PAIRS[name]
+    pair = build_profile_pair(profile, m, z, mate, **kw)
+    meshed = profile_mesh._Pair(pair)
+    # The driver's centre in the driven gear's frame, as drawn (turned by its turn at rest).
+    a, u0 = pair.center_distance_mm, meshed.mate_turn(0.0)
+    driver_c = (-a * math.cos(u0), a * math.sin(u0))
+    for spec, body, near, mate_tip, teeth in (
+        (pair.pinion, meshed.driver, tuple(meshed.mate_c), pair.mate.tip_radius_mm, pair.pinion.teeth),
+        (pair.mate, meshed.driven, driver_c, pair.pinion.tip_radius_mm, pair.mate.teeth),
+    ):
+        reach, turn = mate_tip + 2.0 * pair.pinion.module_mm, 2.0 * math.pi / teeth
+        contours = profile_holes(spec.tooth) or (toothed_contour(spec),)
+        every = [
+            q
+            for c in contours
+            for q in outline_points(c, 16)
+            if math.hypot(q[0] - near[0], q[1] - near[1]) <= reach + math.hypot(q[0], q[1]) * turn
+        ]
+        assert 0 < len(body.points) == len(every)
+        assert [(tuple(q), q.around) for q in body.points] == [(tuple(q), q.around) for q in every]
+
+
+@pytest.mark.parametrize("name", list(PAIRS))
 @pytest.mark.slow(8)
 def test_the_sweep_looks_at_every_point_that_can_reach_the_mate(
     name: str, monkeypatch: pytest.MonkeyPatch

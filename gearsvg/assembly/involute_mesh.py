@@ -29,6 +29,7 @@ from typing import Any
 
 from gearsvg.assembly.meshing import (
     OVERLAP_TOLERANCE_PER_MODULE,
+    RADIUS_NOISE,
     MeshReport,
     OutlineIndex,
     PairSpec,
@@ -37,7 +38,7 @@ from gearsvg.assembly.meshing import (
 )
 from gearsvg.errors import Notice
 from gearsvg.geometry import Contour, Segment, Vec
-from gearsvg.geometry.hulls import hull_points
+from gearsvg.geometry.hulls import bounding_disc
 from gearsvg.limits import DEFAULT_BACKLASH_PER_MODULE
 from gearsvg.numfmt import fmt_mm
 from gearsvg.parts.checks import gear_warnings
@@ -156,9 +157,9 @@ class _Mesh:
         # from the other centre is that of c ± ρ, their radius at most |c| + ρ.  Only segments
         # that can hold a point kept below are probed (widened by float noise).
         def pin_keeps(seg: Segment) -> bool:
-            (cx, cy), rho = _disc(seg)
+            cx, cy, rho = bounding_disc(seg)
             d = hypot((cx + pcx) - mcx, (cy + pcy) - mcy)
-            slack = (hypot(cx, cy) + rho) * turn + shift + rho + _NOISE * (1.0 + d)
+            slack = (hypot(cx, cy) + rho) * turn + shift + rho + RADIUS_NOISE * (1.0 + d)
             return lo2 - slack <= d <= hi2 + slack
 
         self.pin_points = []
@@ -174,9 +175,9 @@ class _Mesh:
         c0, s0 = math.cos(_mate_turn(pair, 0.0)), math.sin(_mate_turn(pair, 0.0))
 
         def mate_keeps(seg: Segment) -> bool:
-            (cx, cy), rho = _disc(seg)
+            cx, cy, rho = bounding_disc(seg)
             d = hypot(((cx * c0 - cy * s0) + mcx) - pcx, ((cx * s0 + cy * c0) + mcy) - pcy)
-            return d - rho - _NOISE * (1.0 + d) <= reach + (hypot(cx, cy) + rho) * mate_turn + shift
+            return d - rho - RADIUS_NOISE * (1.0 + d) <= reach + (hypot(cx, cy) + rho) * mate_turn + shift
 
         for q in outline_points(self.mate_contour, PROBES_PER_SEGMENT, mate_keeps):
             qx, qy = q
@@ -188,18 +189,6 @@ class _Mesh:
 
 #: The points of each curve of an outline that the mesh check looks up (a line's start alone).
 PROBES_PER_SEGMENT = 12
-
-#: Relative float noise allowed for in a segment's bounding disc: its points, and the
-#: distances of both, are computed with a few roundings each.
-_NOISE = 1e-9
-
-
-def _disc(seg: Segment) -> tuple[tuple[float, float], float]:
-    """A disc holding ``seg``: about the mean of its hull's points, to the farthest of them."""
-    hull = hull_points(seg)
-    cx = sum(x for x, _ in hull) / len(hull)
-    cy = sum(y for _, y in hull) / len(hull)
-    return (cx, cy), max(math.hypot(x - cx, y - cy) for x, y in hull)
 
 
 @lru_cache(maxsize=8)

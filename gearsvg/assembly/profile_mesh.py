@@ -16,6 +16,7 @@ from functools import lru_cache
 
 from gearsvg.assembly.meshing import (
     OVERLAP_TOLERANCE_PER_MODULE,
+    RADIUS_NOISE,
     Material,
     MeshReport,
     OutlineIndex,
@@ -24,7 +25,8 @@ from gearsvg.assembly.meshing import (
     outline_points,
 )
 from gearsvg.errors import Notice
-from gearsvg.geometry import Arc, Contour, Vec
+from gearsvg.geometry import Arc, Contour, Segment, Vec
+from gearsvg.geometry.hulls import bounding_disc
 from gearsvg.numfmt import fmt_mm
 from gearsvg.parts.gear import toothed_contour
 from gearsvg.parts.spec import GearSpec
@@ -78,10 +80,18 @@ class _Body:
         # (p − near).norm() and p.norm(), on floats in the same order: the same bits.
         nx, ny = near
         hypot = math.hypot
+
+        # Only segments whose bounding disc can hold such a point are probed (as the involute
+        # pair's, gearsvg.assembly.involute_mesh).
+        def keeps(seg: Segment) -> bool:
+            cx, cy, rho = bounding_disc(seg)
+            d = hypot(cx - nx, cy - ny)
+            return d - rho - RADIUS_NOISE * (1.0 + d) <= reach + (hypot(cx, cy) + rho) * turn
+
         self.points = [
             p
             for c in contours
-            for p in outline_points(c, 16)
+            for p in outline_points(c, 16, keeps)
             if hypot(p[0] - nx, p[1] - ny) <= reach + hypot(p[0], p[1]) * turn
         ]
 

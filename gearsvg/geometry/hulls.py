@@ -38,6 +38,15 @@ def hull_points(seg: Segment) -> list[tuple[float, float]]:
     return out
 
 
+def bounding_disc(seg: Segment) -> tuple[float, float, float]:
+    """(cx, cy, ρ): a disc holding ``seg``, about the mean of its :func:`hull_points`, to the
+    farthest of them (the hull, and so the segment, lies within it)."""
+    hull = hull_points(seg)
+    cx = sum(x for x, _ in hull) / len(hull)
+    cy = sum(y for _, y in hull) / len(hull)
+    return cx, cy, max(math.hypot(x - cx, y - cy) for x, y in hull)
+
+
 def radius_range(seg: Segment, hull: list[tuple[float, float]]) -> tuple[float, float]:
     """(at most the least, at least the greatest) distance from the centre of a point of ``seg``.
 
