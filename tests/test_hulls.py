@@ -10,7 +10,14 @@ import pytest
 import shapely
 
 from gearsvg.geometry import ORIGIN, Arc, Cubic, Line, Vec
-from gearsvg.geometry.hulls import doubled_area, hull_points, length_bound, radius_range, winds_round_centre
+from gearsvg.geometry.hulls import (
+    bounding_disc,
+    doubled_area,
+    hull_points,
+    length_bound,
+    radius_range,
+    winds_round_centre,
+)
 from gearsvg.geometry.segments import Segment
 
 #: Samples per segment of the dense checks.
@@ -52,6 +59,18 @@ def test_the_radius_range_holds_the_segment_closely(name: str) -> None:
     size = 2.0 * seg.radius if isinstance(seg, Arc) else max(math.dist(a, b) for a in hull for b in hull)
     slack = 1e-6 if exact else size
     assert min(radii) - lo <= slack and hi - max(radii) <= slack
+
+
+@pytest.mark.parametrize("name", list(SEGMENTS), ids=list(SEGMENTS))
+def test_the_bounding_disc_holds_the_segment(name: str) -> None:
+    """Every point lies within ρ of the disc's centre, and ρ is no more than the hull's
+    diameter (about a mean of its points, the farthest of them is at most that far)."""
+    seg = SEGMENTS[name]
+    cx, cy, rho = bounding_disc(seg)
+    far = max(math.hypot(p.x - cx, p.y - cy) for p in _dense(seg))
+    hull = hull_points(seg)
+    assert far <= rho + 1e-12
+    assert rho <= max(math.dist(a, b) for a in hull for b in hull) + 1e-12
 
 
 def test_a_hull_about_the_origin_reaches_it() -> None:
