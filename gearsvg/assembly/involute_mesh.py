@@ -24,6 +24,7 @@ circle) and p_b = π·m·cos α the base pitch:
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from functools import lru_cache
 from typing import Any
 
@@ -152,39 +153,34 @@ class _Mesh:
         # pin_c).norm(), written out on floats in the same order: the same bits.
         (pcx, pcy), (mcx, mcy) = pin_c, mate_c
         hypot = math.hypot
-
-        # A segment's points lie in its hull, so within ρ of its hull's mean c: their distance
-        # from the other centre is that of c ± ρ, their radius at most |c| + ρ.  Only segments
-        # that can hold a point kept below are probed (widened by float noise).
-        def pin_keeps(seg: Segment) -> bool:
-            cx, cy, rho = bounding_disc(seg)
-            d = hypot((cx + pcx) - mcx, (cy + pcy) - mcy)
-            slack = (hypot(cx, cy) + rho) * turn + shift + rho + RADIUS_NOISE * (1.0 + d)
-            return lo2 - slack <= d <= hi2 + slack
-
-        self.pin_points = []
-        for q in outline_points(self.pin_contour, PROBES_PER_SEGMENT, pin_keeps):
-            qx, qy = q
-            r = hypot(qx, qy)
-            d = hypot((qx + pcx) - mcx, (qy + pcy) - mcy)  # at turn 0, relative to the mate's centre
-            slack = r * turn + shift
-            if lo2 - slack <= d <= hi2 + slack:
-                self.pin_points.append(q)
-        self.mate_points = []
         reach = p1.tip_radius_mm
         c0, s0 = math.cos(_mate_turn(pair, 0.0)), math.sin(_mate_turn(pair, 0.0))
 
-        def mate_keeps(seg: Segment) -> bool:
-            cx, cy, rho = bounding_disc(seg)
-            d = hypot(((cx * c0 - cy * s0) + mcx) - pcx, ((cx * s0 + cy * c0) + mcy) - pcy)
-            return d - rho - RADIUS_NOISE * (1.0 + d) <= reach + (hypot(cx, cy) + rho) * mate_turn + shift
+        # Whether the point (x, y) can come within reach over the motion or, given ρ, any point
+        # of the disc of radius ρ about it: their distance from the other centre is that of
+        # (x, y) ± ρ, their radius at most |(x, y)| + ρ (widened by float noise).  A segment
+        # lies in its bounding disc: only segments whose disc can reach are probed.
+        def pin_reaches(x: float, y: float, rho: float = 0.0) -> bool:
+            d = hypot((x + pcx) - mcx, (y + pcy) - mcy)  # at turn 0, relative to the mate's centre
+            slack = (hypot(x, y) + rho) * turn + shift
+            if rho:
+                slack += rho + RADIUS_NOISE * (1.0 + d)
+            return lo2 - slack <= d <= hi2 + slack
 
-        for q in outline_points(self.mate_contour, PROBES_PER_SEGMENT, mate_keeps):
-            qx, qy = q
-            r = hypot(qx, qy)
-            d = hypot(((qx * c0 - qy * s0) + mcx) - pcx, ((qx * s0 + qy * c0) + mcy) - pcy)
-            if d <= reach + r * mate_turn + shift:
-                self.mate_points.append(q)
+        def mate_reaches(x: float, y: float, rho: float = 0.0) -> bool:
+            d = hypot(((x * c0 - y * s0) + mcx) - pcx, ((x * s0 + y * c0) + mcy) - pcy)
+            if rho:
+                d -= rho + RADIUS_NOISE * (1.0 + d)
+            return d <= reach + (hypot(x, y) + rho) * mate_turn + shift
+
+        def probes(contour: Contour, reaches: Callable[..., bool]) -> list[Vec]:
+            def keep(seg: Segment) -> bool:
+                return reaches(*bounding_disc(seg))
+
+            return [q for q in outline_points(contour, PROBES_PER_SEGMENT, keep) if reaches(*q)]
+
+        self.pin_points = probes(self.pin_contour, pin_reaches)
+        self.mate_points = probes(self.mate_contour, mate_reaches)
 
 
 #: The points of each curve of an outline that the mesh check looks up (a line's start alone).

@@ -81,19 +81,19 @@ class _Body:
         nx, ny = near
         hypot = math.hypot
 
-        # Only segments whose bounding disc can hold such a point are probed (as the involute
-        # pair's, gearsvg.assembly.involute_mesh).
-        def keeps(seg: Segment) -> bool:
-            cx, cy, rho = bounding_disc(seg)
-            d = hypot(cx - nx, cy - ny)
-            return d - rho - RADIUS_NOISE * (1.0 + d) <= reach + (hypot(cx, cy) + rho) * turn
+        # Whether the point (x, y) can come within reach or, given ρ, any point of the disc of
+        # radius ρ about it (as the involute pair's, gearsvg.assembly.involute_mesh): only
+        # segments whose bounding disc can reach are probed.
+        def reaches(x: float, y: float, rho: float = 0.0) -> bool:
+            d = hypot(x - nx, y - ny)
+            if rho:
+                d -= rho + RADIUS_NOISE * (1.0 + d)
+            return d <= reach + (hypot(x, y) + rho) * turn
 
-        self.points = [
-            p
-            for c in contours
-            for p in outline_points(c, 16, keeps)
-            if hypot(p[0] - nx, p[1] - ny) <= reach + hypot(p[0], p[1]) * turn
-        ]
+        def keep(seg: Segment) -> bool:
+            return reaches(*bounding_disc(seg))
+
+        self.points = [p for c in contours for p in outline_points(c, 16, keep) if reaches(*p)]
 
     def deepest(
         self, points: list[Vec], place: tuple[float, float, Vec, Vec, float, float], worst: float
